@@ -1,0 +1,35 @@
+# optaccel - companion of Zhao, Zhong & Zheng, "robot trajectory planning with optimal acceleration"
+"""optaccel: the minimum-acceleration T profile and its reproduction.
+
+Public API:
+
+* :func:`plan`, :func:`plan_batch`, :func:`feasible_durations`,
+  :func:`min_time`, :class:`InfeasibleError` -- the corrected planner
+  (:mod:`optaccel.planner`);
+* :func:`traditional_t`, :func:`s_curve` -- the paper's comparators
+  (:mod:`optaccel.comparators`);
+* :class:`TProfile`, :class:`RampProfile`, :class:`SProfile`, :class:`Profile` -- result objects
+  (:mod:`optaccel.profiles`);
+* :mod:`optaccel.paper` -- the procedure exactly as printed.
+"""
+
+from optaccel.comparators import s_curve, traditional_t
+from optaccel.planner import BatchPlan, InfeasibleError, feasible_durations, min_time, plan, plan_batch
+from optaccel.profiles import Profile, RampProfile, SProfile, TProfile
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "plan",
+    "plan_batch",
+    "feasible_durations",
+    "min_time",
+    "InfeasibleError",
+    "BatchPlan",
+    "traditional_t",
+    "s_curve",
+    "Profile",
+    "TProfile",
+    "RampProfile",
+    "SProfile",
+]
