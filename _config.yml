@@ -3,17 +3,54 @@ title: "optaccel — minimum-acceleration T profiles, reproduced"
 author: "the optaccel developers"
 copyright: "2026"
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "README.md", ".pytest_cache/*", "**.ipynb_checkpoints"]
+exclude_patterns: [".venv/*", "_build/*", "README.md", ".pytest_cache/*", "**.ipynb_checkpoints",
+                   "binder/*", "benchmarks/*", "tests/*"]
 
 execute:
-  execute_notebooks: force
+  execute_notebooks: force   # every build runs every notebook; no cache is taken from the repo
   timeout: 300
   allow_errors: false
 
+parse:
+  myst_enable_extensions: [amsmath, dollarmath, colon_fence, deflist, substitution]
+
+bibtex_bibfiles:
+  - book/references.bib
+
+repository:
+  url: https://github.com/optaccel/optaccel   # assumed location of the public repository
+  branch: main
+
 html:
   use_download_button: true
+  use_repository_button: true
+
+launch_buttons:
+  binderhub_url: "https://mybinder.org"
+  colab_url: "https://colab.research.google.com"
+  notebook_interface: classic
 
 sphinx:
+  local_extensions:
+    offline_mathjax: book/_ext
+    api_aliases: book/_ext
+  extra_extensions:
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
+    bibtex_reference_style: author_year
+    numfig: true
+    math_numfig: true
+    autodoc_member_order: bysource
+    autodoc_typehints: none
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    napoleon_preprocess_types: false
+    nitpick_ignore_regex:
+      # numpydoc type words that name no Python object
+      - ["py:class", "(optional|array_like|ndarray|callable|sequence|mapping|default.*)"]
+      # third-party classes: no intersphinx inventories offline
+      - ["py:.*", "(matplotlib|numpy|scipy|sympy|control|ruckig)\\..*"]
+    nb_mime_priority_overrides: [["html", "image/svg+xml", 5]]

@@ -5,4 +5,9 @@ parts:
   - caption: The algorithm
     numbered: true
     chapters:
-      - file: notebooks/planner
+      - file: notebooks/01_quickstart
+      - file: notebooks/02_velocity_plane
+  - caption: Reference
+    chapters:
+      - file: book/api
+      - file: book/bibliography

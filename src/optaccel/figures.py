@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["STYLE", "plot_profiles"]
+__all__ = ["STYLE", "plot_profiles", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"]
 
 #: Colour and line style per profile kind; the optimal profile is red as in the paper.
 STYLE = {
@@ -25,8 +25,9 @@ def plot_profiles(profiles, *, samples=801, units=("rad", "s")):
 
     Parameters
     ----------
-    profiles : dict of str to Profile
-        Keyed by kind (a key of :data:`STYLE`, or any label).
+    profiles : dict
+        Profiles (:class:`optaccel.profiles.Profile`) keyed by kind: a key
+        of :data:`STYLE`, or any label.
     samples : int
         Sample points per profile.
     units : (str, str)
@@ -52,4 +53,173 @@ def plot_profiles(profiles, *, samples=801, units=("rad", "s")):
     axes[0].legend(loc="best", fontsize="small")
     for ax in axes:
         ax.grid(True, alpha=0.3)
+    return fig
+
+
+def _velocity_plane(ax, construction, *, triangle=True, limit=True, quadrilateral=False,
+                    cruise_points=True):
+    """Draw the amax triangle B1 B2 B3, the limit L1 and the named points."""
+    c = construction
+    if triangle:
+        xs, ys = zip(c.B1, c.B2, c.B3)
+        ax.plot(xs, ys, color="0.45", linestyle=":", linewidth=1.2, label="|a| = amax bounds")
+    if limit:
+        ax.axhline(c.vmax, color="0.2", linewidth=1.0, linestyle="--")
+        ax.annotate("L1: v = vmax", (c.B1[0], c.vmax), textcoords="offset points", xytext=(4, 4),
+                    ha="left", fontsize="small")
+    if quadrilateral and c.M1 is not None:
+        xs, ys = zip(c.B1, c.M1, c.M2, c.B3)
+        ax.fill(xs, ys, color="tab:orange", alpha=0.15, label="quadrilateral B1 M1 M2 B3")
+    points = {"B1": c.B1, "B2": c.B2, "B3": c.B3, "M1": c.M1, "M2": c.M2, "D1": c.D1, "D2": c.D2}
+    offsets = {"B1": (-14, -12), "B2": (4, 4), "B3": (4, -12), "M1": (-18, 4), "M2": (4, 4),
+               "D1": (-10, -14), "D2": (2, -14)}
+    for name, point in points.items():
+        if point is None or (not triangle and name in ("B2", "M1", "M2")) or (
+                not cruise_points and name in ("D1", "D2")):
+            continue
+        ax.plot(*point, "o", color="black", markersize=3.5)
+        ax.annotate(name, point, textcoords="offset points", xytext=offsets[name], fontsize="small")
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("velocity [rad/s]")
+    ax.grid(True, alpha=0.3)
+
+
+def _velocity_curve(ax, profile, key="optimal_t", samples=801, **overrides):
+    t = np.linspace(0.0, profile.duration, samples)
+    ax.plot(t, profile.sample(t)[1], **(STYLE[key] | overrides))
+
+
+def _new_axes(size=(7.0, 3.6)):
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=size, layout="constrained")
+    return fig, ax
+
+
+def fig2(move=None):
+    """Fig. 2: the velocity constraints -- triangle B1 B2 B3 cut by L1 at M1, M2.
+
+    Parameters
+    ----------
+    move : dict, optional
+        Keyword arguments of :func:`optaccel.plan`; default
+        :data:`optaccel.construction.CASE_B_MOVE`.
+    """
+    from optaccel.construction import CASE_B_MOVE, velocity_construction
+
+    construction = velocity_construction(**(move or CASE_B_MOVE))
+    fig, ax = _new_axes()
+    _velocity_plane(ax, construction, quadrilateral=True, cruise_points=False)
+    ax.legend(loc="lower center", fontsize="small")
+    ax.set_title("admissible velocity curves lie in B1 M1 M2 B3", fontsize="medium")
+    return fig
+
+
+def fig3(move=None):
+    """Fig. 3: Case A -- the no-cruise optimal profile stays below the limit."""
+    from optaccel.construction import CASE_A_MOVE, velocity_construction
+
+    construction = velocity_construction(**(move or CASE_A_MOVE))
+    fig, ax = _new_axes()
+    _velocity_plane(ax, construction)
+    _velocity_curve(ax, construction.optimal)
+    ax.legend(loc="lower center", fontsize="small")
+    ax.set_title("Case A: only the acceleration limit binds", fontsize="medium")
+    return fig
+
+
+def fig4(move=None):
+    """Fig. 4: the optimal-acceleration segment of Case A (t1 = t2), with its acceleration."""
+    import matplotlib.pyplot as plt
+
+    from optaccel.construction import CASE_A_MOVE, velocity_construction
+
+    construction = velocity_construction(**(move or CASE_A_MOVE))
+    profile = construction.optimal
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.0, 4.6), sharex=True, layout="constrained")
+    _velocity_curve(top, profile)
+    t = np.linspace(0.0, profile.tf, 801)
+    bottom.plot(t, profile.sample(t)[2], **STYLE["optimal_t"])
+    for ax in (top, bottom):
+        ax.axvline(profile.t1, color="0.4", linewidth=0.8, linestyle=":")
+        ax.grid(True, alpha=0.3)
+    top.annotate("t1 = t2", (profile.t1, profile.vc), textcoords="offset points", xytext=(6, -4),
+                 fontsize="small")
+    top.set_ylabel("velocity [rad/s]")
+    bottom.set_ylabel("acceleration [rad/s²]")
+    bottom.set_xlabel("time t [s]")
+    top.legend(loc="lower center", fontsize="small")
+    return fig
+
+
+def fig5(move=None):
+    """Fig. 5: Case B -- the no-cruise profile of eqs. 9-13 would exceed vmax."""
+    from optaccel.construction import CASE_B_MOVE, velocity_construction
+
+    construction = velocity_construction(**(move or CASE_B_MOVE))
+    fig, ax = _new_axes()
+    _velocity_plane(ax, construction, cruise_points=False)
+    _velocity_curve(ax, construction.unconstrained, color="0.35", linestyle="--",
+                    label="no-cruise profile (violates vmax)")
+    ax.legend(loc="lower center", fontsize="small")
+    ax.set_title("Case B: the velocity limit binds", fontsize="medium")
+    return fig
+
+
+def fig6(move=None):
+    """Fig. 6: the optimal curve B1 D1 D2 B3, cruising at the velocity limit."""
+    from optaccel.construction import CASE_B_MOVE, velocity_construction
+
+    construction = velocity_construction(**(move or CASE_B_MOVE))
+    fig, ax = _new_axes()
+    _velocity_plane(ax, construction, triangle=False)
+    _velocity_curve(ax, construction.unconstrained, color="0.5", linestyle="--",
+                    label="no-cruise profile", alpha=0.6)
+    _velocity_curve(ax, construction.optimal)
+    ax.legend(loc="lower center", fontsize="small")
+    ax.set_title("optimal profile B1 D1 D2 B3", fontsize="medium")
+    return fig
+
+
+def fig7():
+    """Fig. 7: the overall control scheme of the palletizing cell, as a block diagram."""
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import FancyBboxPatch
+
+    fig, ax = plt.subplots(figsize=(7.0, 4.4), layout="constrained")
+    ax.set_xlim(0, 10)
+    ax.set_ylim(0, 6.4)
+    ax.axis("off")
+
+    def box(x, y, w, h, text, face="white", weight="normal"):
+        ax.add_patch(FancyBboxPatch((x, y), w, h, boxstyle="round,pad=0.05", facecolor=face,
+                                    edgecolor="0.2", linewidth=1.0))
+        ax.text(x + w / 2, y + h / 2, text, ha="center", va="center", fontsize=7.5, weight=weight,
+                wrap=True)
+        return (x, y, w, h)
+
+    def arrow(start, end, text=None, both=False):
+        ax.annotate("", end, start, arrowprops=dict(arrowstyle="<->" if both else "->",
+                                                    color="0.25", linewidth=0.9))
+        if text:
+            ax.text((start[0] + end[0]) / 2 + 0.08, (start[1] + end[1]) / 2, text, fontsize=6.5,
+                    color="0.25", va="center")
+
+    box(3.2, 4.9, 3.6, 1.1, "MAC1600 four-axis motion controller\nPLCopen blocks, interpolation,\n"
+        "ladder logic (PLC_Config)", face="#fde2e2", weight="bold")
+    tasks = ["conveyor-belt\ndrive control", "protection and\nmonitoring", "homing\nmotion control",
+             "servo control\nof the robot"]
+    for i, text in enumerate(tasks):
+        x = 0.3 + i * 2.45
+        box(x, 3.2, 2.0, 0.9, text, face="#eef3fb")
+        arrow((5.0, 4.9), (x + 1.0, 4.1))
+    axes = ["waist", "vertical", "horizontal", "gripper"]
+    for i, name in enumerate(axes):
+        x = 0.3 + i * 2.45
+        box(x, 1.6, 2.0, 0.8, f"servo amplifier\n({name})")
+        box(x, 0.2, 2.0, 0.8, f"servo motor\n({name})", face="#f2f2f2")
+        arrow((7.65, 3.2), (x + 1.0, 2.4), "pulses" if i == 3 else None)
+        arrow((x + 1.0, 1.6), (x + 1.0, 1.0))
+    ax.text(8.9, 5.45, "Ethernet 10/100M\n2 x RS-485\n(P0-01 torque %\nread back)", fontsize=6.5,
+            ha="center", va="center", color="0.25")
     return fig
