@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: book test bench venv lock clean
+.PHONY: book test bench venv lock clean notebooks
 
 venv: $(STAMP)
 
@@ -16,11 +16,17 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	@touch $(STAMP)
 
+# A clean build each time: every notebook runs, no stale page survives.
 book: $(STAMP)
+	rm -rf _build/html _build/.doctrees _build/jupyter_execute
 	$(BIN)/jupyter-book build . -W -n --keep-going
 
 test: $(STAMP)
 	$(BIN)/python -m pytest tests notebooks --nbval --nbval-current-env
+
+# Re-execute the notebooks in place, refreshing the outputs that nbval compares.
+notebooks: $(STAMP)
+	cd notebooks && for nb in *.ipynb; do ../$(BIN)/jupyter-execute --inplace "$$nb" || exit 1; done
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_planner.py

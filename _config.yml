@@ -22,6 +22,7 @@ repository:
   branch: main
 
 html:
+  favicon: book/_static/favicon.png
   use_download_button: true
   use_repository_button: true
 
@@ -34,6 +35,7 @@ sphinx:
   local_extensions:
     offline_mathjax: book/_ext
     api_aliases: book/_ext
+    page_fixes: book/_ext
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon

@@ -1,0 +1,114 @@
+# test_browser.py - the built book as a reader sees it, in headless Chromium
+"""Render every page of the built book in headless Chromium (Selenium).
+
+The pages are served from a loopback HTTP server, as a reader's would be.
+
+For each HTML page of ``_build/html`` (the book's chapters, not Sphinx's
+search and index pages): every image has loaded, MathJax has typeset the
+math where the page has any, and the browser console shows no error; a
+screenshot goes to ``_build/screenshots/``.
+
+Outside CI, without Chromium or without a built book, the test skips and
+says why; in CI (``CI=true``) those are failures, since ``.ci/run``
+installs Chromium and builds the book first.
+"""
+
+import functools
+import http.server
+import os
+import shutil
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+HTML = ROOT / "_build" / "html"
+SHOTS = ROOT / "_build" / "screenshots"
+IN_CI = os.environ.get("CI", "").lower() == "true"
+# the machine notes: without these flags Chromium stalls on the closed network
+FLAGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync",
+         "--disable-dev-shm-usage", "--window-size=1280,1600"]
+
+
+def pages():
+    if not HTML.is_dir():
+        return []
+    skip = {"search.html", "genindex.html", "py-modindex.html"}
+    return sorted(p for p in HTML.rglob("*.html") if p.name not in skip and "_static" not in p.parts
+                  and "_sources" not in p.parts)
+
+
+def unavailable():
+    chromium = shutil.which("chromium")
+    driver = shutil.which("chromedriver")
+    if not pages():
+        return "the book is not built (run `make book` first)"
+    if not (chromium and driver):
+        return "Chromium and ChromeDriver are not installed (Debian: chromium, chromium-driver)"
+    return None
+
+
+@pytest.fixture(scope="module")
+def server():
+    """Serve the built book on a loopback port, as a reader's web server would."""
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(HTML))
+    handler.log_message = lambda *args: None
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{httpd.server_address[1]}/"
+    httpd.shutdown()
+
+
+@pytest.fixture(scope="module")
+def browser(tmp_path_factory):
+    reason = unavailable()
+    if reason:
+        if IN_CI:
+            pytest.fail(f"browser test must run in CI: {reason}")
+        pytest.skip(reason)
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    options = webdriver.ChromeOptions()
+    options.binary_location = shutil.which("chromium")
+    for flag in FLAGS + [f"--user-data-dir={tmp_path_factory.mktemp('chromium')}"]:
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(shutil.which("chromedriver")), options=options)
+    driver.set_page_load_timeout(60)
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    yield driver
+    driver.quit()
+
+
+def wait_for(driver, script, timeout=20.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if driver.execute_script(script):
+            return True
+        time.sleep(0.2)
+    return False
+
+
+@pytest.mark.parametrize("page", pages() or [None], ids=lambda p: str(p.relative_to(HTML)) if p else "none")
+def test_page_renders(browser, server, page):
+    """Check images loaded, math typeset and a clean console; save a screenshot."""
+    browser.get(server + page.relative_to(HTML).as_posix())
+    assert wait_for(browser, "return document.readyState === 'complete'"), page
+    broken = browser.execute_script(
+        "return Array.from(document.images).filter(i => !(i.complete && i.naturalWidth > 0))"
+        ".map(i => i.src)")
+    assert not broken, f"{page}: images that did not load: {broken}"
+    has_math = browser.execute_script("return document.querySelectorAll('.math').length > 0")
+    if has_math:
+        typeset = wait_for(browser, "return window.MathJax && MathJax.startup && "
+                                    "document.querySelectorAll('mjx-container').length > 0")
+        assert typeset, f"{page}: MathJax produced no output"
+    errors = [entry for entry in browser.get_log("browser") if entry["level"] == "SEVERE"]
+    assert not errors, f"{page}: console errors: {errors}"
+    name = str(page.relative_to(HTML)).replace("/", "__").removesuffix(".html")
+    browser.save_screenshot(str(SHOTS / f"{name}.png"))
