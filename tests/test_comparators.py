@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from ruckig import InputParameter, Result, Ruckig, Trajectory
 
+import optaccel
 from conftest import random_moves, row
 from optaccel import InfeasibleError, Profile, feasible_durations, min_time, plan, s_curve, traditional_t
 
@@ -160,3 +161,15 @@ def test_s_curve_invalid_and_infeasible():
     with pytest.raises(InfeasibleError, match="at least") as info:
         s_curve(0.0, 1.0, 1.0, vmax=2.0, amax=4.0, jmax=1.0)
     assert info.value.min_time > 1.0
+
+
+def test_time_optimal_s_curve():
+    """Check the fastest S curve: its duration is Ruckig's, and nothing shorter is feasible."""
+    move = dict(theta0=0.0, thetaf=1.0, vmax=2.0, amax=4.0, v0=0.0, vf=0.0)
+    fastest = optaccel.time_optimal_s_curve(jmax=50.0, **move)
+    check_profile(fastest, move | {"tf": fastest.tf})
+    assert fastest.tf == pytest.approx(ruckig_trajectory(move | {"tf": 0}, jerk=50.0).duration, rel=1e-12)
+    with pytest.raises(InfeasibleError):
+        s_curve(tf=fastest.tf * (1 - 1e-6), jmax=50.0, **move)
+    # the jerk limit costs time over the second-order optimum
+    assert fastest.tf > min_time(**move)

@@ -6,14 +6,15 @@ Public API:
 * :func:`plan`, :func:`plan_batch`, :func:`feasible_durations`,
   :func:`min_time`, :class:`InfeasibleError` -- the corrected planner
   (:mod:`optaccel.planner`);
-* :func:`traditional_t`, :func:`s_curve` -- the paper's comparators
+* :func:`traditional_t`, :func:`s_curve`, :func:`time_optimal_s_curve` -- the
+  paper's comparators and Ruckig's fastest S curve
   (:mod:`optaccel.comparators`);
 * :class:`TProfile`, :class:`RampProfile`, :class:`SProfile`, :class:`Profile` -- result objects
   (:mod:`optaccel.profiles`);
 * :mod:`optaccel.paper` -- the procedure exactly as printed.
 """
 
-from optaccel.comparators import s_curve, traditional_t
+from optaccel.comparators import s_curve, time_optimal_s_curve, traditional_t
 from optaccel.planner import BatchPlan, InfeasibleError, feasible_durations, min_time, plan, plan_batch
 from optaccel.profiles import Profile, RampProfile, SProfile, TProfile
 
@@ -28,6 +29,7 @@ __all__ = [
     "BatchPlan",
     "traditional_t",
     "s_curve",
+    "time_optimal_s_curve",
     "Profile",
     "TProfile",
     "RampProfile",

@@ -21,7 +21,7 @@ import math
 from optaccel.planner import LIMIT_RTOL, InfeasibleError, _check_move, plan
 from optaccel.profiles import RampProfile, SProfile
 
-__all__ = ["traditional_t", "s_curve"]
+__all__ = ["traditional_t", "s_curve", "time_optimal_s_curve"]
 
 
 def traditional_t(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
@@ -102,15 +102,34 @@ def s_curve(theta0, thetaf, tf, *, vmax, amax, jmax, v0=0.0, vf=0.0):
         When even the time-optimal jerk-limited profile is longer than
         ``tf``; ``min_time`` is that profile's duration.
     """
-    from ruckig import InputParameter, Result, Ruckig, Trajectory
-
     theta0, thetaf, tf, vmax, amax, v0, vf = _check_move(theta0, thetaf, tf, vmax, amax, v0, vf)
+    return _ruckig_profile(theta0, thetaf, tf, vmax, amax, _check_jerk(jmax), v0, vf)
+
+
+def time_optimal_s_curve(theta0, thetaf, *, vmax, amax, jmax, v0=0.0, vf=0.0):
+    """The fastest jerk-limited profile of the move (Ruckig, no duration asked).
+
+    Parameters as for :func:`s_curve`, without ``tf``.  Returns an
+    :class:`SProfile` whose ``tf`` is the shortest feasible duration.
+    """
+    theta0, thetaf, _, vmax, amax, v0, vf = _check_move(theta0, thetaf, 1.0, vmax, amax, v0, vf)
+    return _ruckig_profile(theta0, thetaf, None, vmax, amax, _check_jerk(jmax), v0, vf)
+
+
+def _check_jerk(jmax):
     try:
         jmax = float(jmax)
     except (TypeError, ValueError):
         raise ValueError(f"jmax must be a real number, got {jmax!r}") from None
     if not jmax > 0.0:
         raise ValueError(f"jmax must be > 0, got {jmax!r}")
+    return jmax
+
+
+def _ruckig_profile(theta0, thetaf, tf, vmax, amax, jmax, v0, vf):
+    """Ruckig's profile of duration ``tf``, or its time-optimal one for ``tf=None``."""
+    from ruckig import InputParameter, Result, Ruckig, Trajectory
+
     inp = InputParameter(1)
     inp.current_position, inp.current_velocity, inp.current_acceleration = [theta0], [v0], [0.0]
     inp.target_position, inp.target_velocity, inp.target_acceleration = [thetaf], [vf], [0.0]
@@ -120,18 +139,21 @@ def s_curve(theta0, thetaf, tf, *, vmax, amax, jmax, v0=0.0, vf=0.0):
     if fastest != Result.Working:
         raise ValueError(f"Ruckig could not plan the move: {fastest}")
     shortest = trajectory.duration
-    if shortest > tf * (1.0 + LIMIT_RTOL):
+    if tf is None:
+        tf = shortest
+    elif shortest > tf * (1.0 + LIMIT_RTOL):
         raise InfeasibleError(
             f"S curve infeasible in tf = {tf:.6g} s: the jerk-limited move needs at least "
             f"{shortest:.9g} s (velocity, acceleration and jerk limits)",
             limit="jerk", min_time=shortest, next_time=shortest)
-    inp.minimum_duration = tf
-    result = generator.calculate(inp, trajectory)
-    if result != Result.Working or abs(trajectory.duration - tf) > 1e-9 * tf:
-        raise InfeasibleError(
-            f"S curve infeasible in tf = {tf:.6g} s: Ruckig found no profile of that duration "
-            f"(blocked interval); duration {trajectory.duration:.9g} s",
-            limit="jerk", min_time=shortest, next_time=trajectory.duration)
+    else:
+        inp.minimum_duration = tf
+        result = generator.calculate(inp, trajectory)
+        if result != Result.Working or abs(trajectory.duration - tf) > 1e-9 * tf:
+            raise InfeasibleError(
+                f"S curve infeasible in tf = {tf:.6g} s: Ruckig found no profile of that "
+                f"duration (blocked interval); duration {trajectory.duration:.9g} s",
+                limit="jerk", min_time=shortest, next_time=trajectory.duration)
     profile = trajectory.profiles[0][0]
     return SProfile(theta0, thetaf, tf, v0, vf, vmax, amax, jmax,
                     phase_durations=tuple(profile.t), phase_jerks=tuple(profile.j),
