@@ -26,7 +26,7 @@ __all__ = ["CASE_A_MOVE", "CASE_B_MOVE", "VelocityConstruction", "velocity_const
 #: Illustrative move of Figs. 3-4 (the paper's figures are schematic and carry
 #: no numbers; rad, s, rad/s, rad/s^2), in Case A (``v0 + amax*tf/2 <= vmax``)
 #: where the no-cruise profile stays under the limit.
-CASE_A_MOVE = dict(theta0=0.0, thetaf=0.9, tf=2.0, vmax=1.2, amax=1.0, v0=0.1, vf=0.3)
+CASE_A_MOVE = dict(theta0=0.0, thetaf=0.9, tf=2.0, vmax=1.2, amax=0.9, v0=0.1, vf=0.3)
 #: Illustrative move of Figs. 2, 5 and 6, in Case B, where the limit cuts the
 #: ``amax`` triangle and the no-cruise profile would exceed it.
 CASE_B_MOVE = dict(theta0=0.0, thetaf=1.2, tf=2.0, vmax=0.75, amax=1.5, v0=0.1, vf=0.2)
