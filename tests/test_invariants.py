@@ -175,3 +175,38 @@ def test_property_plan(move):
     pos, vel, acc = p.sample(np.linspace(0.0, p.tf, 101))
     assert np.all(np.abs(vel) <= move["vmax"] * (1 + RTOL)), move
     assert np.all(np.abs(acc) <= move["amax"] * (1 + RTOL)), move
+
+
+def extreme_moves(rng, n):
+    """Moves whose length scale spans 1e-150..1e150 and time scale 1e-50..1e50."""
+    length = 10.0 ** rng.uniform(-150, 150, n)
+    time = 10.0 ** rng.uniform(-50, 50, n)
+    vmax = length / time * 10.0 ** rng.uniform(-2, 2, n)
+    amax = length / time ** 2 * 10.0 ** rng.uniform(-2, 2, n)
+    return dict(theta0=rng.uniform(-1, 1, n) * length, thetaf=rng.uniform(-1, 1, n) * length,
+                tf=time * 10.0 ** rng.uniform(-1, 1, n), vmax=vmax, amax=amax,
+                v0=rng.uniform(-1, 1, n) * vmax, vf=rng.uniform(-1, 1, n) * vmax)
+
+
+def test_extreme_scales():
+    """Check invariants, min_time and plan/plan_batch agreement across 300 decades of scale."""
+    move = extreme_moves(np.random.default_rng(31), 20_000)
+    result = plan_batch(**move)
+    ok = result.feasible
+    sub = {k: v[ok] for k, v in move.items()}
+    assert ok.sum() > 1000
+    bad = violations(sub, result.t1[ok], result.t2[ok], result.a[ok], result.vc[ok])
+    assert not bad.any(), f"failing move: {row(sub, np.flatnonzero(bad)[0])}"
+    for i in range(0, 20_000, 10):
+        args = row(move, i)
+        try:
+            p = plan(**args)
+        except InfeasibleError as exc:
+            assert not result.feasible[i], args
+            assert 0 < exc.min_time < math.inf, args
+            plan(**(args | {"tf": exc.next_time}))
+            continue
+        assert result.feasible[i], args
+        np.testing.assert_allclose([p.t1, p.t2, p.a, p.vc],
+                                   [result.t1[i], result.t2[i], result.a[i], result.vc[i]],
+                                   rtol=1e-11, atol=0, err_msg=str(args))

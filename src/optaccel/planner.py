@@ -141,12 +141,15 @@ def _solve(distance, tf, v0, vf, vmax):
         return sign * a_tf / tf, t1, t1, sign * vc_m
     if mean_m >= vmax:
         return None
-    # Cruise at the velocity limit: eq. 15 with vc = vmax (mirrored).
+    # Cruise at the velocity limit: eq. 15 with vc = vmax (mirrored), written
+    # with ratios so that no square over- or underflows at extreme scales:
+    # a = (rise^2 + fall^2) / (2 tf margin), t1 = rise / a, tf - t2 = fall / a.
     rise, fall, margin = vmax - v0_m, vmax - vf_m, vmax - mean_m
-    a_m = (rise * (rise / margin) + fall * (fall / margin)) / (2.0 * tf)
-    t1 = rise / a_m
-    t2 = tf - fall / a_m
-    return sign * a_m, t1, max(t1, t2), sign * vmax
+    scale = max(rise, fall)
+    r, f = rise / scale, fall / scale
+    ramp_time = 2.0 * tf * (margin / scale) / (r * r + f * f)
+    t1 = ramp_time * r
+    return sign * (scale / ramp_time), t1, max(t1, tf - ramp_time * f), sign * vmax
 
 
 def plan(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
@@ -221,21 +224,24 @@ def _feasible_intervals(distance, v0, vf, vmax, amax):
     moved by bisection to the nearest float that :func:`plan` accepts, so
     that planning at a reported end always succeeds.
     """
+    # In units of vmax and of the time vmax/amax, so that no square over- or
+    # underflows at extreme scales.
+    time_unit = vmax / amax
+    u0, uf, d = v0 / vmax, vf / vmax, (distance / vmax) / time_unit
     candidates = {abs(distance) / vmax}
-    vbar = 0.5 * (v0 + vf)
-    if vbar != 0.0:
-        candidates.add(distance / vbar)  # w = 0: the family switches sign
-    sum_squares = 2.0 * (v0 * v0 + vf * vf)
+    ubar = 0.5 * (u0 + uf)
+    if ubar != 0.0:
+        candidates.add(distance / (0.5 * (v0 + vf)))  # w = 0: the family switches sign
     for sign in (1.0, -1.0):
         # triangle with |a| = amax: amax*tf = -2*s*vbar +- sqrt(2(v0^2+vf^2) + 4*amax*s*D)
-        radicand = sum_squares + 4.0 * amax * sign * distance
+        radicand = 2.0 * (u0 * u0 + uf * uf) + 4.0 * sign * d
         if radicand >= 0.0:
             root = math.sqrt(radicand)
-            candidates.add((-2.0 * sign * vbar + root) / amax)
-            candidates.add((-2.0 * sign * vbar - root) / amax)
+            candidates.add(time_unit * (-2.0 * sign * ubar + root))
+            candidates.add(time_unit * (-2.0 * sign * ubar - root))
         # cruise at s*vmax with |a| = amax (eq. 15 solved for tf)
-        rise, fall = vmax - sign * v0, vmax - sign * vf
-        candidates.add(sign * distance / vmax + (rise * rise + fall * fall) / (2.0 * amax * vmax))
+        rise, fall = 1.0 - sign * u0, 1.0 - sign * uf
+        candidates.add(sign * distance / vmax + time_unit * 0.5 * (rise * rise + fall * fall))
     points = [0.0] + sorted(t for t in candidates if t > 0.0 and math.isfinite(t)) + [math.inf]
 
     def feasible(t):
@@ -383,18 +389,23 @@ def _solve_chunk(theta0, thetaf, tf, vmax, amax, v0, vf, t1, t2, a, vc, code):
     on_tri = triangle.astype(float)
     on_trap = 1.0 - on_tri
     rise, fall = vmax - v0_m, vmax - vf_m
-    a_trap = (rise * rise + fall * fall) / (2.0 * tf * (vmax - mean_m))  # eq. 15
-    t1_trap = rise / a_trap
+    scale = np.maximum(rise, fall)
+    r, f = rise / scale, fall / scale
+    ramp_time = (2.0 * tf) * ((vmax - mean_m) / scale) / (r * r + f * f)  # eq. 15, as in _solve
+    t1_trap = ramp_time * r
     # branch-free selects: x*1 + y*0 is exactly x when y is finite
     # a_tf = 0 only for a move at constant velocity (then dv = 0): t1 = tf/2
     ratio = dv_m / np.maximum(a_tf, _TINY)
     np.add((0.5 * tf) * (1.0 + ratio) * on_tri, t1_trap * on_trap, out=t1)
-    np.maximum(t1, (tf - fall / a_trap) * on_trap + t1 * on_tri, out=t2)
-    a_m = (a_tf / tf) * on_tri + a_trap * on_trap
+    np.maximum(t1, (tf - ramp_time * f) * on_trap + t1 * on_tri, out=t2)
+    a_m = (a_tf / tf) * on_tri + (scale / ramp_time) * on_trap
     np.multiply(sign, a_m, out=a)
     np.multiply(sign, np.minimum(vc_m, vmax), out=vc)
     feasible = valid & (triangle | (mean_m < vmax)) & (a_m <= amax * (1.0 + LIMIT_RTOL))
-    retry = valid & ~np.isfinite(t1 + t2 + a_m)
+    # the squares above lose precision beyond these magnitudes: the scalar
+    # path (math.hypot) takes those rows, and any row that came out non-finite
+    big = np.maximum(two_w, np.abs(dv_m))
+    retry = valid & (~np.isfinite(t1 + t2 + a_m) | (big > 1e150) | ((big < 1e-150) & (big > 0)))
     nan_if_infeasible = 0.0 / feasible
     for x in (t1, t2, a, vc):
         x += nan_if_infeasible
