@@ -376,9 +376,9 @@ def _solve_chunk(theta0, thetaf, tf, vmax, amax, v0, vf, t1, t2, a, vc, code):
     mean_velocity = (thetaf - theta0) / tf
     w = mean_velocity - 0.5 * (v0 + vf)
     dv = vf - v0
-    sign = np.sign(w)
-    zero = sign == 0
-    if zero.any():
+    sign = np.copysign(1.0, w)
+    zero = w == 0
+    if zero.any():  # w = +-0: the sign of dv decides, as in _solve
         sign[zero] = np.where(dv[zero] >= 0, 1.0, -1.0)
     two_w = 2.0 * sign * w
     dv_m = sign * dv
@@ -409,4 +409,7 @@ def _solve_chunk(theta0, thetaf, tf, vmax, amax, v0, vf, t1, t2, a, vc, code):
     nan_if_infeasible = 0.0 / feasible
     for x in (t1, t2, a, vc):
         x += nan_if_infeasible
-    code[:] = np.where(retry, _RETRY, on_trap * feasible + 2 * ~feasible + ~valid)
+    # 0 triangle, 1 trapezoid, 2 infeasible, 3 invalid, 4 retry; in int8 arithmetic
+    f8, v8 = feasible.view(np.int8), valid.view(np.int8)
+    np.copyto(code, 2 - f8 - (f8 & triangle.view(np.int8)) + (1 - v8))
+    code[retry] = _RETRY
