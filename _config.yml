@@ -50,6 +50,8 @@ sphinx:
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     napoleon_preprocess_types: false
+    napoleon_use_param: false   # numpydoc types ("ndarray, shape (..., 4)") stay text
+    napoleon_use_rtype: false
     nitpick_ignore_regex:
       # numpydoc type words that name no Python object
       - ["py:class", "(optional|array_like|ndarray|callable|sequence|mapping|default.*)"]

@@ -5,10 +5,17 @@ parts:
   - caption: Introduction
     chapters:
       - file: notebooks/01_quickstart
+  - caption: "Part I: the model"
+    numbered: true
+    chapters:
+      - file: notebooks/11_arm_model
+      - file: notebooks/12_lagrange
   - caption: "Part II: the algorithm"
     numbered: true
     chapters:
       - file: notebooks/21_velocity_plane
+      - file: notebooks/22_profile_derivation
+      - file: notebooks/23_printed_vs_corrected
       - file: notebooks/24_optimality
   - caption: "Part IV: beyond the paper"
     numbered: true
@@ -17,6 +24,8 @@ parts:
       - file: notebooks/43_speed
   - caption: Reference
     chapters:
+      - file: notebooks/errata
+      - file: notebooks/assumptions
       - file: book/cite
       - file: book/api
       - file: book/bibliography

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["STYLE", "plot_profiles", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"]
+__all__ = ["STYLE", "FIG1_POSES", "plot_profiles", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"]
 
 #: Colour and line style per profile kind; the optimal profile is red as in the paper.
 STYLE = {
@@ -94,6 +94,61 @@ def _new_axes(size=(7.0, 3.6)):
 
     fig, ax = plt.subplots(figsize=size, layout="constrained")
     return fig, ax
+
+
+#: Tool poses drawn in Fig. 1, as (x, y, z [m], c [rad]), are the pick point and
+#: the first via point of the paper's gate move (Fig. 9), low and high.
+FIG1_POSES = ((2.1, 0.0, -0.24, 0.0), (1.9, 0.0, 0.24, 0.0))
+
+
+def fig1(params=None, poses=FIG1_POSES):
+    """Fig. 1: the arm's kinematic sketch, reconstructed, at two poses.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    poses : sequence of tuple
+        Tool poses ``(x, y, z [m], c [rad])`` on the plane of the arm.
+    """
+    import matplotlib.pyplot as plt
+
+    from optaccel.kinematics import arm_angles, arm_points, inverse_kinematics
+    from optaccel.parameters import load_parameters
+
+    params = params or load_parameters()
+    fig, ax = plt.subplots(figsize=(7.0, 4.6), layout="constrained")
+    links = [("A", "D", 3.0), ("B", "C", 2.0), ("C", "E", 2.0), ("D", "F", 3.0)]
+    for index, pose in enumerate(poses):
+        q = inverse_kinematics(params, np.asarray(pose, dtype=float))
+        alpha, beta = arm_angles(params, q[1], q[2])
+        p = {name: np.asarray(xy) for name, xy in arm_points(params, alpha, beta).items()}
+        shade = dict(color="tab:red" if index == len(poses) - 1 else "0.6",
+                     alpha=1.0 if index == len(poses) - 1 else 0.7)
+        for k, (start, end, width) in enumerate(links):
+            label = (f"tool at x = {pose[0]:.2f} m, z = {pose[2]:+.2f} m" if k == 0 else None)
+            ax.plot(*zip(p[start], p[end]), linewidth=width, solid_capstyle="round", label=label,
+                    **shade)
+        for name, xy in p.items():
+            ax.plot(*xy, "o", markersize=4, color="black" if index == len(poses) - 1 else "0.5")
+            if index == len(poses) - 1:
+                ax.annotate(name, xy, textcoords="offset points", xytext=(5, 4), fontsize="small")
+        if index == len(poses) - 1:
+            ax.annotate(f"α = {np.degrees(alpha):.1f}°, β = {np.degrees(beta):.1f}°",
+                        p["F"], textcoords="offset points", xytext=(-120, -22), fontsize="small")
+    # the two slider guides: vertical through O (pin A), horizontal through O (pin C)
+    ax.axvline(0.0, color="0.3", linewidth=0.8, linestyle="--")
+    ax.axhline(0.0, color="0.3", linewidth=0.8, linestyle="--")
+    ax.text(-0.03, 0.35, "vertical slider, pin A (za)", fontsize="x-small", rotation=90,
+            ha="right", va="bottom")
+    ax.text(ax.get_xlim()[1] - 0.05, -0.06, "horizontal slider, pin C (xc)", fontsize="x-small",
+            ha="right", va="top")
+    ax.legend(loc="lower right", fontsize="small")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x, radial [m]")
+    ax.set_ylabel("z [m]")
+    ax.grid(True, alpha=0.3)
+    return fig
 
 
 def fig2(move=None):

@@ -17,6 +17,11 @@ set it beside the corrected :func:`optaccel.plan`:
 
 Nothing else is checked -- in particular not the velocity of a Case-A
 profile, nor its boundary conditions: that is the point of the comparison.
+
+:func:`plan_as_printed_batch` is the same procedure on numpy arrays, and
+:func:`compare_with_corrected` runs it beside :func:`optaccel.plan_batch`
+over 10**6 seeded random moves (:func:`study_moves`), counting each kind of
+failure with its cause -- the study behind the book's table.
 This module holds no corrected code; see :mod:`optaccel.planner`.
 """
 
@@ -25,10 +30,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from optaccel.planner import _check_move
+import numpy as np
+
+from optaccel.planner import _check_move, plan_batch
 from optaccel.profiles import TProfile
 
-__all__ = ["PrintedResult", "plan_as_printed"]
+__all__ = ["PrintedResult", "plan_as_printed", "PrintedBatch", "plan_as_printed_batch",
+           "PRINTED_REASONS", "STUDY_GROUPS", "STUDY_RTOL", "study_moves", "FailureKind",
+           "PrintedStudy", "compare_with_corrected"]
 
 
 @dataclass(frozen=True)
@@ -114,3 +123,403 @@ def _case_b(theta0, thetaf, tf, vmax, amax, v0, vf):
         return PrintedResult("B", "15", None,
                              f"eq. 15 gives t1 = {t1:.6g}, t2 = {t2:.6g}, outside 0 <= t1 <= t2 < tf")
     return _result("B", "15", theta0, thetaf, tf, v0, vf, t1, t2, a, amax)
+
+
+#: Why the printed procedure gives no profile, as :attr:`PrintedBatch.reason`
+#: codes; code 0 means it gives one.
+PRINTED_REASONS = (
+    "profile",
+    "an equation gives a non-finite value",
+    "|a| exceeds amax",
+    "eq. 13 has no real root (negative discriminant)",
+    "eq. 13 divides by c = 0",
+    "eq. 13 has no root with 0 <= t1 <= tf",
+    "eq. 15 divides by zero",
+    "eq. 15 gives t1, t2 outside 0 <= t1 <= t2 < tf",
+    "invalid input",
+)
+
+
+@dataclass(frozen=True)
+class PrintedBatch:
+    """The printed procedure's outcome for arrays of moves.
+
+    Attributes
+    ----------
+    case_a : ndarray of bool
+        The paper's branch rule ``v0 + amax*tf/2 <= vmax`` (else Case B).
+    equation : ndarray of int
+        The equation that produced the numbers: 11, 13 or 15 (0 for an
+        invalid row).
+    reason : ndarray of int
+        Index into :data:`PRINTED_REASONS`; 0 where there is a profile.
+    t1, t2, a, vc : ndarray of float
+        The profile; NaN where there is none.
+    """
+
+    case_a: np.ndarray
+    equation: np.ndarray
+    reason: np.ndarray
+    t1: np.ndarray
+    t2: np.ndarray
+    a: np.ndarray
+    vc: np.ndarray
+
+    @property
+    def has_profile(self):
+        """Boolean array, True where the procedure returns a profile."""
+        return self.reason == 0
+
+
+def plan_as_printed_batch(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
+    """Vectorised :func:`plan_as_printed`, with broadcasting.
+
+    The same arithmetic in the same order as the scalar procedure, so that
+    both give the same branch, equation, verdict and numbers row by row.
+    Never raises: invalid rows get reason ``"invalid input"``.
+
+    Returns
+    -------
+    PrintedBatch
+        Arrays of the broadcast shape of the inputs.
+    """
+    arrays = np.broadcast_arrays(*(np.asarray(x, dtype=float)
+                                   for x in (theta0, thetaf, tf, vmax, amax, v0, vf)))
+    theta0, thetaf, tf, vmax, amax, v0, vf = (np.array(x) for x in arrays)
+    with np.errstate(all="ignore"):
+        valid = (np.isfinite(theta0) & np.isfinite(thetaf) & np.isfinite(tf) & (tf > 0)
+                 & np.isfinite(vmax) & (vmax > 0) & np.isfinite(amax) & (amax > 0)
+                 & (np.abs(v0) <= vmax) & (np.abs(vf) <= vmax))
+        case_a = v0 + 0.5 * amax * tf <= vmax
+        equal = vf == v0
+        # Case A, eq. 11
+        a11 = 4.0 / tf ** 2 * (thetaf - theta0 - v0 * tf)
+        # Case A, eqs. 12-13 with the printed denominator 2c
+        c = theta0 - thetaf + v0 * tf
+        k1 = -2.0 * (vf * tf - v0 * tf + c)
+        k2 = 0.5 * (vf - v0) * tf ** 2 + c * tf
+        discriminant = k1 ** 2 - 4.0 * (vf - v0) * k2
+        root = np.sqrt(discriminant)
+        roots = ((-k1 + root) / (2.0 * c), (-k1 - root) / (2.0 * c))
+        usable = [(0.0 <= r) & (r <= tf) & (2.0 * r != tf) for r in roots]
+        size = [np.abs((vf - v0) / (2.0 * r - tf)) for r in roots]
+        # min over (|a|, root) pairs, as the scalar procedure
+        first = usable[0] & ~(usable[1] & ((size[1] < size[0])
+                                           | ((size[1] == size[0]) & (roots[1] < roots[0]))))
+        t1_13 = np.where(first, roots[0], roots[1])
+        a13 = (vf - v0) / (2.0 * t1_13 - tf)
+        reason13 = np.select([discriminant < 0.0, c == 0.0, ~(usable[0] | usable[1])], [3, 4, 5], 0)
+        # Case B, eq. 15 with vc = vmax
+        num = theta0 - thetaf + vmax * tf
+        squares = (vmax - v0) ** 2 + (vf - vmax) ** 2
+        t1_15 = 2.0 * num * (vmax - v0) / squares
+        t2_15 = tf + 2.0 * num * (vf - vmax) / squares
+        a15 = squares / (2.0 * num)
+        reason15 = np.select([(num == 0.0) | (squares == 0.0),
+                              ~((0.0 <= t1_15) & (t1_15 <= t2_15) & (t2_15 < tf))], [6, 7], 0)
+
+        equation = np.where(case_a, np.where(equal, 11, 13), 15)
+        t1 = np.select([equation == 11, equation == 13], [0.5 * tf, t1_13], t1_15)
+        t2 = np.select([equation == 11, equation == 13], [0.5 * tf, t1_13], t2_15)
+        a = np.select([equation == 11, equation == 13], [a11, a13], a15)
+        reason = np.select([equation == 11, equation == 13], [0, reason13], reason15)
+        # the checks of the scalar _result, in its order
+        finite = np.isfinite(a) & np.isfinite(t1) & np.isfinite(t2)
+        reason = np.where(reason == 0, np.where(~finite, 1, np.where(np.abs(a) > amax, 2, 0)), reason)
+        reason = np.where(valid, reason, 8)
+        equation = np.where(valid, equation, 0)
+        none = reason != 0
+        t1, t2, a = (np.where(none, np.nan, x) for x in (t1, t2, a))
+        vc = v0 + a * t1
+    return PrintedBatch(case_a & valid, equation, reason, t1, t2, a, vc)
+
+
+#: Groups of :func:`study_moves` by boundary velocities.
+STUDY_GROUPS = ("rest to rest", "equal boundary velocities", "different boundary velocities")
+
+#: Relative tolerance of the study's checks (limits and end state).
+STUDY_RTOL = 1e-9
+
+
+def study_moves(rng, n):
+    """Random moves of a robot joint for the printed-procedure study.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        The source of randomness (seed it for a reproducible sample).
+    n : int
+        Number of moves.
+
+    Returns
+    -------
+    moves : dict of str to ndarray
+        ``theta0, thetaf, tf, vmax, amax, v0, vf``, each of shape ``(n,)``.
+    group : ndarray of int
+        Index into :data:`STUDY_GROUPS` for each move.
+
+    Notes
+    -----
+    The distribution, in SI units of a rotary joint (rad, s):
+
+    * ``vmax`` log-uniform on [0.5, 5] rad/s, ``amax`` log-uniform on
+      [1, 50] rad/s**2;
+    * ``theta0`` uniform on [-pi, pi]; the displacement ``thetaf - theta0``
+      of either sign with equal probability, its magnitude log-uniform on
+      [0.01, 5] rad;
+    * boundary velocities: a third of the moves from rest to rest, a third
+      with ``v0 = vf`` uniform on [-vmax, vmax], a third with ``v0`` and
+      ``vf`` independent and uniform on [-vmax, vmax];
+    * ``tf = T * 10**U`` with ``U`` uniform on [-0.5, 0.7] and ``T =
+      |D|/vmax + vmax/amax + |vf - v0|/amax`` a time scale of the move, so
+      that about 60 % of the moves are feasible and the triangle, the
+      cruise at either limit and the infeasible move all occur.
+
+    The units matter: the printed eq. 13 is not dimensionally consistent,
+    so its errors depend on them.
+    """
+    vmax = 10.0 ** rng.uniform(math.log10(0.5), math.log10(5.0), n)
+    amax = 10.0 ** rng.uniform(0.0, math.log10(50.0), n)
+    theta0 = rng.uniform(-math.pi, math.pi, n)
+    distance = rng.choice([-1.0, 1.0], n) * 10.0 ** rng.uniform(-2.0, math.log10(5.0), n)
+    group = rng.integers(0, len(STUDY_GROUPS), n)
+    v0 = rng.uniform(-1.0, 1.0, n) * vmax
+    vf = rng.uniform(-1.0, 1.0, n) * vmax
+    v0[group == 0] = 0.0
+    vf[group == 0] = 0.0
+    vf[group == 1] = v0[group == 1]
+    scale = np.abs(distance) / vmax + vmax / amax + np.abs(vf - v0) / amax
+    tf = scale * 10.0 ** rng.uniform(-0.5, 0.7, n)
+    moves = dict(theta0=theta0, thetaf=theta0 + distance, tf=tf, vmax=vmax, amax=amax, v0=v0, vf=vf)
+    return moves, group
+
+
+@dataclass(frozen=True)
+class FailureKind:
+    """One kind of failure of the printed procedure.
+
+    Attributes
+    ----------
+    label : str
+        ``"a"`` to ``"e"``.
+    name : str
+        Short name of the kind.
+    cause : str
+        Why the printed procedure fails in this way.
+    count : int
+        Moves that fail in this way (a move may fail in several ways).
+    eligible : int
+        Moves where this failure can occur (see :func:`compare_with_corrected`).
+    fraction, fraction_of_eligible : float
+        ``count / n`` and ``count / eligible`` (0 if none is eligible).
+    breakdown : tuple of (str, int)
+        The failures split by the step of the procedure that makes them;
+        the counts add up to ``count``.
+    by_group : tuple of (str, int)
+        The failures in each group of :data:`STUDY_GROUPS`.
+    """
+
+    label: str
+    name: str
+    cause: str
+    count: int
+    eligible: int
+    fraction: float
+    fraction_of_eligible: float
+    breakdown: tuple
+    by_group: tuple
+
+
+@dataclass(frozen=True)
+class PrintedStudy:
+    """Result of :func:`compare_with_corrected`.
+
+    Attributes
+    ----------
+    n, seed : int
+        Number of moves and the seed of their generator.
+    distribution : str
+        Where the moves come from (:func:`study_moves`).
+    group_sizes : tuple of (str, int)
+        Moves in each group of :data:`STUDY_GROUPS`.
+    feasible : int
+        Moves that :func:`optaccel.plan` solves.
+    printed_profiles : int
+        Moves where the printed procedure returns a profile.
+    printed_correct : int
+        Moves where it returns a profile that meets the limits and the
+        boundary conditions with the smallest ``|a|``.
+    any_failure : int
+        Moves with at least one failure.
+    kinds : tuple of FailureKind
+        The kinds (a) to (e).
+    """
+
+    n: int
+    seed: int
+    distribution: str
+    group_sizes: tuple
+    feasible: int
+    printed_profiles: int
+    printed_correct: int
+    any_failure: int
+    kinds: tuple
+
+    @property
+    def fractions(self):
+        """Kind name to the fraction of all moves failing that way."""
+        return {kind.name: kind.fraction for kind in self.kinds}
+
+
+_CAUSES = {
+    "other branch": (
+        "The printed rule v0 + amax*tf/2 <= vmax bounds the peak of the steepest triangle, "
+        "not of the one the move needs, vc = (v0 + vf)/2 + a*tf/2, and ignores the direction "
+        "of the move: it sends triangles well inside vmax to Case B, and a few profiles whose "
+        "velocity passes a limit to Case A."),
+    "limit broken": (
+        "Case A never checks the velocity at the switch: a decelerate-first triangle of eq. 11 "
+        "(v0 = vf < 0) can pass -vmax, and the profiles of eq. 13 with the printed denominator "
+        "can pass either limit."),
+    "boundary broken": (
+        "Eq. 13 divides by 2c instead of 2(vf - v0): its t1 is not a root of eq. 10, so the "
+        "profile misses the end position and velocity (only when v0 != vf; eqs. 11 and 15 "
+        "are exact)."),
+    "feasible missed": (
+        "Case B always cruises at +vmax, so eq. 15 puts t1, t2 outside 0 <= t1 <= t2 < tf for "
+        "every decelerate-first move (w < 0, which needs a < 0); it does the same for a "
+        "triangle sent to Case B by the branch rule (a cruise faster than the triangle's peak "
+        "has negative length); and the wrong roots of eq. 13 fall outside [0, tf] or need "
+        "|a| > amax."),
+    "larger acceleration": (
+        "Only the wrong roots of eq. 13 (printed denominator) need more acceleration than "
+        "the optimum, and those profiles miss the boundary conditions as well: no printed "
+        "profile that is correct uses more than the minimum."),
+}
+
+_STUDY_CHUNK = 1 << 16  # rows per pass: bounds the memory of the temporaries
+
+
+def compare_with_corrected(n=1_000_000, seed=31415):
+    """The printed procedure against ``plan`` over random moves.
+
+    Draws ``n`` moves from :func:`study_moves` with
+    ``numpy.random.default_rng(seed)`` and runs both
+    :func:`plan_as_printed_batch` and :func:`optaccel.plan_batch` on them.
+    The kinds of failure, each a count of moves:
+
+    (a) other branch -- among the moves ``plan`` solves, the paper's rule
+        picks Case A where ``plan`` cruises, or Case B where it does not;
+    (b) limit broken -- among the printed profiles, ``|vc| > vmax`` or
+        ``|a| > amax``;
+    (c) boundary broken -- among the printed profiles, the end position or
+        velocity found by integrating the three phases forward misses
+        ``thetaf`` (relative to ``|theta0| + |thetaf| + vmax*tf``) or ``vf``
+        (relative to ``vmax``);
+    (d) feasible missed -- among the moves ``plan`` solves, the printed
+        procedure returns no profile;
+    (e) larger acceleration -- among the moves where both return a
+        profile, the printed ``|a|`` exceeds that of ``plan``.
+
+    Every relative tolerance is :data:`STUDY_RTOL`.
+
+    Parameters
+    ----------
+    n : int, optional
+        Number of moves, >= 1.  Default 10**6.
+    seed : int, optional
+        Seed of the generator of the moves.
+
+    Returns
+    -------
+    PrintedStudy
+    """
+    n = int(n)
+    if n < 1:
+        raise ValueError(f"n must be >= 1, got {n!r}")
+    moves, group = study_moves(np.random.default_rng(seed), n)
+    names = tuple(_CAUSES)
+    fails = {name: np.zeros(n, dtype=bool) for name in names}
+    feasible = np.zeros(n, dtype=bool)
+    has_profile = np.zeros(n, dtype=bool)
+    equation = np.zeros(n, dtype=np.int8)
+    reason = np.zeros(n, dtype=np.int8)
+    case_a = np.zeros(n, dtype=bool)
+    decelerate_first = np.zeros(n, dtype=bool)
+    triangle = np.zeros(n, dtype=bool)
+    for start in range(0, n, _STUDY_CHUNK):
+        part = slice(start, min(n, start + _STUDY_CHUNK))
+        move = {k: v[part] for k, v in moves.items()}
+        printed = plan_as_printed_batch(**move)
+        corrected = plan_batch(**move)
+        ok, shown = corrected.feasible, printed.has_profile
+        feasible[part], has_profile[part] = ok, shown
+        equation[part], reason[part], case_a[part] = printed.equation, printed.reason, printed.case_a
+        decelerate_first[part] = corrected.a < 0
+        triangle[part] = ok & (corrected.case == "triangle")
+        with np.errstate(invalid="ignore"):
+            fails["other branch"][part] = ok & (printed.case_a != triangle[part])
+            fails["limit broken"][part] = shown & (
+                (np.abs(printed.vc) > move["vmax"] * (1 + STUDY_RTOL))
+                | (np.abs(printed.a) > move["amax"] * (1 + STUDY_RTOL)))
+            theta_end, v_end = _end_state(move["theta0"], move["v0"], move["tf"],
+                                          printed.t1, printed.t2, printed.a)
+            scale = np.abs(move["theta0"]) + np.abs(move["thetaf"]) + move["vmax"] * move["tf"]
+            fails["boundary broken"][part] = shown & (
+                (np.abs(theta_end - move["thetaf"]) > STUDY_RTOL * scale)
+                | (np.abs(v_end - move["vf"]) > STUDY_RTOL * move["vmax"]))
+            fails["feasible missed"][part] = ok & ~shown
+            fails["larger acceleration"][part] = ok & shown & (
+                np.abs(printed.a) > np.abs(corrected.a) * (1 + STUDY_RTOL))
+    # where each kind can occur
+    eligible = {"other branch": feasible, "limit broken": has_profile,
+                "boundary broken": has_profile, "feasible missed": feasible,
+                "larger acceleration": feasible & has_profile}
+    eligible = {name: int(where.sum()) for name, where in eligible.items()}
+
+    def split(mask, parts):
+        return tuple((label, int((mask & where).sum())) for label, where in parts)
+
+    by_equation = [(f"eq. {e}", equation == e) for e in (11, 13, 15)]
+    breakdowns = {
+        "other branch": [("Case B chosen, the triangle is within vmax", ~case_a),
+                         ("Case A chosen, the triangle passes vmax", case_a)],
+        "limit broken": by_equation,
+        "boundary broken": by_equation,
+        "feasible missed": [
+            ("eq. 15, decelerate-first move", (equation == 15) & decelerate_first),
+            ("eq. 15, accelerate-first triangle", (equation == 15) & ~decelerate_first & triangle),
+            ("eq. 15, accelerate-first cruise", (equation == 15) & ~decelerate_first & ~triangle),
+        ] + [(_reason_label(e, r), (equation == e) & (reason == r))
+             for e in (11, 13) for r in range(1, len(PRINTED_REASONS))],
+        "larger acceleration": by_equation,
+    }
+    groups = [(label, group == i) for i, label in enumerate(STUDY_GROUPS)]
+    kinds = []
+    for label, name in zip("abcde", names):
+        mask = fails[name]
+        count = int(mask.sum())
+        breakdown = tuple(item for item in split(mask, breakdowns[name])
+                          if item[1] or name != "feasible missed")
+        kinds.append(FailureKind(label, name, _CAUSES[name], count, eligible[name], count / n,
+                                 count / eligible[name] if eligible[name] else 0.0,
+                                 breakdown, split(mask, groups)))
+    failed = np.logical_or.reduce([fails[name] for name in names])
+    correct = feasible & has_profile & ~failed
+    return PrintedStudy(n, seed, "optaccel.paper.study_moves", split(np.ones(n, bool), groups),
+                        int(feasible.sum()), int(has_profile.sum()), int(correct.sum()),
+                        int(failed.sum()), tuple(kinds))
+
+
+def _reason_label(equation, reason):
+    text = PRINTED_REASONS[reason]
+    return text if text.startswith(f"eq. {equation}") else f"eq. {equation}: {text}"
+
+
+def _end_state(theta0, v0, tf, t1, t2, a):
+    """End position and velocity, the three phases integrated."""
+    vc = v0 + a * t1
+    theta1 = theta0 + v0 * t1 + 0.5 * a * t1 * t1
+    theta2 = theta1 + vc * (t2 - t1)
+    last = tf - t2
+    return theta2 + vc * last - 0.5 * a * last * last, vc - a * last

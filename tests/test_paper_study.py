@@ -1,0 +1,181 @@
+# test_paper_study.py - the vectorised printed procedure and the printed-vs-corrected study
+"""The printed procedure at volume (optaccel.paper).
+
+``plan_as_printed_batch`` must give what the scalar ``plan_as_printed``
+gives, row by row; ``compare_with_corrected`` must count what an
+independent scalar recount counts, and its documented causes must hold.
+The 10**6-move study of the book runs here too, timed.
+"""
+
+import math
+import time
+
+import numpy as np
+import pytest
+
+from conftest import random_moves, row
+from optaccel import InfeasibleError, plan, plan_batch
+from optaccel.paper import (PRINTED_REASONS, STUDY_GROUPS, STUDY_RTOL, compare_with_corrected,
+                            plan_as_printed, plan_as_printed_batch, study_moves)
+from test_invariants import integrate_end_state
+
+# substrings of the scalar procedure's reasons, by PrintedBatch.reason code
+REASON_TEXT = {1: "non-finite", 2: "exceeds amax", 3: "negative discriminant", 4: "divides by c",
+               5: "no root with", 6: "eq. 15 divides by zero", 7: "outside 0 <= t1 <= t2 < tf"}
+
+
+def assert_batch_matches_scalar(move, n):
+    batch = plan_as_printed_batch(**move)
+    for i in range(n):
+        m = row(move, i)
+        scalar = plan_as_printed(**m)
+        assert scalar.branch == ("A" if batch.case_a[i] else "B"), m
+        assert scalar.equation == str(batch.equation[i]), m
+        if scalar.profile is None:
+            code = int(batch.reason[i])
+            assert code in REASON_TEXT and REASON_TEXT[code] in scalar.reason, (m, scalar.reason, code)
+            assert np.isnan([batch.t1[i], batch.t2[i], batch.a[i], batch.vc[i]]).all(), m
+        else:
+            assert batch.reason[i] == 0, (m, PRINTED_REASONS[batch.reason[i]])
+            p = scalar.profile
+            np.testing.assert_allclose([batch.t1[i], batch.t2[i], batch.a[i], batch.vc[i]],
+                                       [p.t1, p.t2, p.a, p.vc], rtol=1e-12, atol=0, err_msg=str(m))
+
+
+@pytest.mark.parametrize("source", ["random_moves", "study_moves"])
+def test_batch_matches_scalar_row_by_row(source):
+    """Check branch, equation, verdict (reason) and t1, t2, a, vc row by row (rtol 1e-12)."""
+    rng = np.random.default_rng(41)
+    move = random_moves(rng, 20_000) if source == "random_moves" else study_moves(rng, 20_000)[0]
+    assert_batch_matches_scalar(move, 20_000)
+
+
+def test_batch_reference_values_and_invalid_rows():
+    """Check the hand-worked cases of test_paper through the batch path, broadcasting, invalid rows."""
+    batch = plan_as_printed_batch(0.0, [1.0, 2.0, 1.0, 1.0, math.nan], [2.0, 2.0, 1.0, 2.0, 1.0],
+                                  vmax=[2.0, 3.0, 1.5, 2.0, 1.0], amax=[1.0, 2.0, 10.0, 4.0, 1.0],
+                                  vf=[0.0, 1.0, 0.0, 0.0, 0.0])
+    assert list(batch.equation) == [11, 13, 15, 15, 0]
+    assert list(batch.case_a) == [True, True, False, False, False]
+    # eq. 11: a = 4/tf^2 D = 1; eq. 13 printed: t1 = sqrt(2)/2; eq. 15: t1 = 1/3, a = 4.5
+    np.testing.assert_allclose(batch.a[:3], [1.0, 1 / (math.sqrt(2) - 2), 4.5], rtol=1e-15)
+    np.testing.assert_allclose(batch.t1[:3], [1.0, math.sqrt(2) / 2, 1 / 3], rtol=1e-15)
+    assert PRINTED_REASONS[batch.reason[3]].startswith("eq. 15 gives")  # a triangle sent to Case B
+    assert PRINTED_REASONS[batch.reason[4]] == "invalid input"
+    assert list(batch.has_profile) == [True, True, True, False, False]
+    assert plan_as_printed_batch(0.0, np.ones((3, 1)), np.ones(4), vmax=2.0, amax=1.0).a.shape == (3, 4)
+
+
+def recount(n, seed):
+    """The failure kinds of compare_with_corrected, counted one move at a time with the scalar code."""
+    move, _ = study_moves(np.random.default_rng(seed), n)
+    counts = dict.fromkeys(("other branch", "limit broken", "boundary broken", "feasible missed",
+                            "larger acceleration"), 0)
+    larger_but_correct = 0
+    for i in range(n):
+        m = row(move, i)
+        printed = plan_as_printed(**m)
+        try:
+            p = plan(**m)
+        except InfeasibleError:
+            p = None
+        q = printed.profile
+        if p is not None:
+            counts["other branch"] += (printed.branch == "A") != (p.case == "triangle")
+            counts["feasible missed"] += q is None
+        if q is None:
+            continue
+        limit = abs(q.vc) > m["vmax"] * (1 + STUDY_RTOL) or abs(q.a) > m["amax"] * (1 + STUDY_RTOL)
+        theta_end, v_end, _ = integrate_end_state(m["theta0"], m["v0"], m["tf"], q.t1, q.t2, q.a)
+        scale = abs(m["theta0"]) + abs(m["thetaf"]) + m["vmax"] * m["tf"]
+        boundary = (abs(theta_end - m["thetaf"]) > STUDY_RTOL * scale
+                    or abs(v_end - m["vf"]) > STUDY_RTOL * m["vmax"])
+        counts["limit broken"] += limit
+        counts["boundary broken"] += boundary
+        if p is not None and abs(q.a) > abs(p.a) * (1 + STUDY_RTOL):
+            counts["larger acceleration"] += 1
+            larger_but_correct += not (limit or boundary)
+    return counts, larger_but_correct
+
+
+def test_study_counts_what_a_scalar_recount_counts():
+    """Check every count of compare_with_corrected against the scalar recount (exact, 20 000 moves)."""
+    n, seed = 20_000, 5
+    study = compare_with_corrected(n=n, seed=seed)
+    counts, larger_but_correct = recount(n, seed)
+    assert {kind.name: kind.count for kind in study.kinds} == counts
+    # the cause of (e): no correct printed profile uses more than the minimum
+    assert larger_but_correct == 0
+
+
+def check_consistency(study):
+    """The invariants of a PrintedStudy and the documented causes of its failure kinds."""
+    kinds = {kind.name: kind for kind in study.kinds}
+    assert [kind.label for kind in study.kinds] == list("abcde")
+    assert sum(size for _, size in study.group_sizes) == study.n
+    assert [name for name, _ in study.group_sizes] == list(STUDY_GROUPS)
+    for kind in study.kinds:
+        assert sum(c for _, c in kind.breakdown) == kind.count, kind
+        assert sum(c for _, c in kind.by_group) == kind.count, kind
+        assert 0 <= kind.count <= kind.eligible <= study.n, kind
+        assert kind.fraction == kind.count / study.n and kind.cause, kind
+    assert kinds["other branch"].eligible == kinds["feasible missed"].eligible == study.feasible
+    assert kinds["limit broken"].eligible == kinds["boundary broken"].eligible == study.printed_profiles
+    assert max(kind.count for kind in study.kinds) <= study.any_failure <= study.n
+    assert study.printed_correct <= study.feasible - kinds["feasible missed"].count
+    breakdown = {name: dict(kinds[name].breakdown) for name in kinds}
+    by_group = {name: dict(kinds[name].by_group) for name in kinds}
+    # (b) only in Case A: eq. 15 has vc = vmax and checks |a|; none from rest to rest
+    assert breakdown["limit broken"]["eq. 15"] == 0 and by_group["limit broken"]["rest to rest"] == 0
+    # (c), (e) only from eq. 13 with its printed denominator, so only when v0 != vf
+    for name in ("boundary broken", "larger acceleration"):
+        assert breakdown[name]["eq. 11"] == breakdown[name]["eq. 15"] == 0, name
+        assert by_group[name]["different boundary velocities"] == kinds[name].count, name
+    assert kinds["larger acceleration"].count <= kinds["boundary broken"].count
+    # (d) Case B misses only because t1, t2 come out of order, never by a cruise move plan makes
+    assert "eq. 15, accelerate-first cruise" not in breakdown["feasible missed"]
+    return kinds
+
+
+def test_study_of_a_million_moves():
+    """Run the book's study (10**6 moves, default seed) in under 20 s; print its table."""
+    start = time.perf_counter()
+    study = compare_with_corrected()
+    seconds = time.perf_counter() - start
+    assert study.n == 1_000_000
+    kinds = check_consistency(study)
+    # every kind occurs at this volume
+    assert min(kind.count for kind in kinds.values()) > 1000, study.fractions
+    print(f"\nprinted procedure vs plan over {study.n} moves ({study.distribution}, seed {study.seed}) "
+          f"in {seconds:.2f} s: feasible {study.feasible}, printed profiles {study.printed_profiles}, "
+          f"correct {study.printed_correct}, any failure {study.any_failure}")
+    for kind in study.kinds:
+        print(f"({kind.label}) {kind.name:20s} {kind.count:7d} {kind.fraction:.4f} of all, "
+              f"{kind.fraction_of_eligible:.4f} of {kind.eligible}  {dict(kind.breakdown)}")
+    assert seconds < 20.0
+
+
+def test_study_is_reproducible_and_validates_n():
+    """Check the same seed gives the same result and another seed another; n >= 1."""
+    first, again, other = (compare_with_corrected(n=5000, seed=s) for s in (9, 9, 10))
+    assert first == again and first != other
+    check_consistency(first)
+    with pytest.raises(ValueError, match="n must be"):
+        compare_with_corrected(n=0)
+
+
+def test_study_moves_follow_the_stated_distribution():
+    """Check the ranges and proportions that study_moves documents (10**5 moves)."""
+    move, group = study_moves(np.random.default_rng(3), 100_000)
+    assert move["vmax"].min() >= 0.5 and move["vmax"].max() <= 5.0
+    assert move["amax"].min() >= 1.0 and move["amax"].max() <= 50.0
+    distance = np.abs(move["thetaf"] - move["theta0"])
+    assert distance.min() >= 0.01 * (1 - 1e-12) and distance.max() <= 5.0 * (1 + 1e-12)
+    assert np.all(np.abs(move["theta0"]) <= math.pi)
+    assert np.all(np.abs(move["v0"]) <= move["vmax"]) and np.all(np.abs(move["vf"]) <= move["vmax"])
+    rest, equal = group == 0, group == 1
+    assert np.all(move["v0"][rest] == 0) and np.all(move["vf"][rest] == 0)
+    assert np.all(move["v0"][equal] == move["vf"][equal])
+    np.testing.assert_allclose(np.bincount(group) / 100_000, [1 / 3] * 3, atol=0.01)
+    feasible = plan_batch(**move).feasible.mean()
+    assert 0.5 < feasible < 0.7, feasible  # "about 60 %"
