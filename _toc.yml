@@ -17,6 +17,10 @@ parts:
       - file: notebooks/22_profile_derivation
       - file: notebooks/23_printed_vs_corrected
       - file: notebooks/24_optimality
+  - caption: "Part III: the experiments"
+    numbered: true
+    chapters:
+      - file: notebooks/31_control_scheme
   - caption: "Part IV: beyond the paper"
     numbered: true
     chapters:
