@@ -21,13 +21,18 @@ parts:
     numbered: true
     chapters:
       - file: notebooks/31_control_scheme
+      - file: notebooks/32_single_axis
+      - file: notebooks/33_gate_move
+      - file: notebooks/34_sensitivity
   - caption: "Part IV: beyond the paper"
     numbered: true
     chapters:
+      - file: notebooks/41_tradeoffs
       - file: notebooks/42_min_time_and_ruckig
       - file: notebooks/43_speed
   - caption: Reference
     chapters:
+      - file: notebooks/report
       - file: notebooks/errata
       - file: notebooks/assumptions
       - file: book/cite

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["STYLE", "FIG1_POSES", "plot_profiles", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"]
+__all__ = ["STYLE", "FIG1_POSES", "plot_profiles", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7",
+           "fig8", "fig9", "fig10", "fig11", "fig12"]
 
 #: Colour and line style per profile kind; the optimal profile is red as in the paper.
 STYLE = {
@@ -278,3 +279,112 @@ def fig7():
     ax.text(8.9, 5.45, "Ethernet 10/100M\n2 x RS-485\n(P0-01 torque %\nread back)", fontsize=6.5,
             ha="center", va="center", color="0.25")
     return fig
+
+
+def _torque_figure(moves, axis, title):
+    """Torque % of one axis against time, one curve per profile kind."""
+    fig, ax = _new_axes()
+    for kind, move in moves.items():
+        response = move.responses[axis]
+        peak = response.peak_torque_pct
+        ax.plot(response.time_s, response.torque_pct,
+                **(STYLE[kind] | dict(label=f"{STYLE[kind]['label']} (peak {peak:.1f} %)")))
+    ax.axhline(0.0, color="0.6", linewidth=0.8)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("torque [% of rated]")
+    ax.set_title(title, fontsize="medium")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    return fig
+
+
+def fig8(experiment=None):
+    """Fig. 8: torque % of the horizontal axis moved alone, three profiles.
+
+    Parameters
+    ----------
+    experiment : optaccel.experiments.SingleAxisExperiment, optional
+        Default :func:`optaccel.experiments.single_axis` ``()``.
+    """
+    from optaccel.experiments import single_axis
+
+    experiment = single_axis() if experiment is None else experiment
+    unit = "mm" if experiment.axis in ("vertical", "horizontal") else "deg"
+    scale = 1e3 if unit == "mm" else 180.0 / np.pi
+    distance = (experiment.thetaf - experiment.theta0) * scale
+    return _torque_figure(experiment.moves, experiment.axis,
+                          f"{experiment.axis} axis alone: {distance:.0f} {unit} in {experiment.tf:g} s")
+
+
+def fig9(experiment=None):
+    """Fig. 9: the tool's path in 3-D during the gate move, with its four points.
+
+    Parameters
+    ----------
+    experiment : optaccel.experiments.GateExperiment, optional
+        Default :func:`optaccel.experiments.gate_move` ``()``.
+    """
+    import matplotlib.pyplot as plt
+
+    from optaccel.experiments import gate_move
+
+    experiment = gate_move() if experiment is None else experiment
+    fig = plt.figure(figsize=(7.0, 5.6), layout="constrained")
+    ax = fig.add_subplot(projection="3d")
+    for kind, path in experiment.actual_path_m.items():
+        x, y, z = (path * 1e3).T
+        ax.plot(x, y, z, **STYLE[kind])
+    x, y, z = (experiment.points[:, :3] * 1e3).T
+    ax.scatter(x, y, z, color="black", s=14, depthshade=False, label="pick, via and place points")
+    for name, point in zip(("pick", "via 1", "via 2", "place"), experiment.points[:, :3] * 1e3):
+        ax.text(*point, f" {name}", fontsize="small")
+    ax.set_box_aspect((1.0, 1.0, 0.45))
+    ax.view_init(elev=22.0, azim=-135.0)
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_zlabel("z [mm]")
+    ax.set_title(f"gate move in {experiment.duration_s:g} s; largest via-point error "
+                 f"{experiment.max_via_point_error_mm:.3g} mm", fontsize="medium")
+    ax.legend(loc="upper left", fontsize="small")
+    return fig
+
+
+def _gate_torque(experiment, axis):
+    from optaccel.experiments import gate_move
+
+    experiment = gate_move() if experiment is None else experiment
+    return _torque_figure(experiment.moves, axis,
+                          f"{axis} axis during the gate move ({experiment.duration_s:g} s)")
+
+
+def fig10(experiment=None):
+    """Fig. 10: torque % of the waist axis during the gate move, three profiles.
+
+    Parameters
+    ----------
+    experiment : optaccel.experiments.GateExperiment, optional
+        Default :func:`optaccel.experiments.gate_move` ``()``.
+    """
+    return _gate_torque(experiment, "waist")
+
+
+def fig11(experiment=None):
+    """Fig. 11: torque % of the horizontal axis during the gate move, three profiles.
+
+    Parameters
+    ----------
+    experiment : optaccel.experiments.GateExperiment, optional
+        Default :func:`optaccel.experiments.gate_move` ``()``.
+    """
+    return _gate_torque(experiment, "horizontal")
+
+
+def fig12(experiment=None):
+    """Fig. 12: torque % of the vertical axis during the gate move, three profiles.
+
+    Parameters
+    ----------
+    experiment : optaccel.experiments.GateExperiment, optional
+        Default :func:`optaccel.experiments.gate_move` ``()``.
+    """
+    return _gate_torque(experiment, "vertical")

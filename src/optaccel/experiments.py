@@ -1,0 +1,827 @@
+# experiments.py - the paper's experiments of Sec. 3 (Figs. 8-12) on the simulated robot, and beyond
+"""The experiments of Sec. 3, run on the robot model and its simulated drives.
+
+* :func:`single_axis` -- Fig. 8: the horizontal axis alone, one absolute
+  move of the same distance and time under the traditional T, the S and
+  the optimal T curve.
+* :func:`gate_move` -- Figs. 9-12: the gate-shaped pick-and-place move
+  through the four points of Sec. 3.3 in 8 s, all axes together.
+* :func:`parameter_sensitivity`, :func:`move_sensitivity` -- does "the
+  optimal T curve has the lowest torque peak" survive a +-50 % change of
+  every assumed parameter, and other moves?
+* :func:`metrics` -- beyond the paper: RMS torque, energy, tracking error
+  and jerk of every profile.
+
+**Limits** of each joint (:func:`axis_limits`), which the paper does not
+give: ``vmax`` is the motor's rated speed at the joint; ``amax`` the
+acceleration at which the rated torque drives the inertia at the nominal
+pose (the drives' inertia setting, :func:`optaccel.servo.drive_tunings`),
+so an axis on the traditional T curve needs about its rated torque plus
+gravity and friction; the S curve's jerk limit reaches ``amax`` in
+:data:`JERK_TIME_S`.
+
+**Simulation** (:mod:`optaccel.servo`): the plan of every joint is sampled
+every :data:`SUBSTEPS`-th of the controller period, the load torques come
+from :func:`optaccel.dynamics.load_torque` along the plan of all four
+joints (so the axes couple), and the drives run on for :data:`SETTLE_S`
+after the move; peaks are taken over that whole time.
+
+**The gate move's continuous curve** is read as segment-wise planning in
+joint space: the four points are the segment ends, each segment gets one
+duration shared by every joint and by all three profiles, and each joint
+is planned per segment by the profile under test with via velocities from
+the usual rule (the mean of the two adjacent segments' mean velocities
+where they have the same sign, else zero).  The durations are the
+segments' shortest feasible times (:func:`optaccel.planner.min_time` of
+their slowest joint) scaled together to the 8 s total, so that every
+segment is equally demanding.  Why this reading: the paper's planner is a
+per-axis, per-move profile with boundary velocities, which this applies
+unchanged; one profile on a path parameter along the straight lines
+through the points would need infinite joint accelerations at the corners
+(or corner blending, which misses the via points).  For the gate move the
+rule gives zero via velocities everywhere -- each joint rests during a
+neighbouring segment (the sliders while the waist turns, the waist while
+the sliders lift and lower) -- so the tool stops on each via point.
+
+Every result is a frozen dataclass; nothing here draws
+(:mod:`optaccel.figures` does).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from optaccel.comparators import s_curve, traditional_t
+from optaccel.dynamics import joint_to_motor, load_torque, reflected_inertia, transmission_ratios
+from optaccel.kinematics import check_strokes, forward_kinematics, inverse_kinematics
+from optaccel.parameters import AXES, assumed_parameters, load_parameters
+from optaccel.planner import InfeasibleError, min_time, plan
+from optaccel.servo import drive_tunings, plant_inertia, simulate_axes
+
+__all__ = [
+    "KINDS",
+    "FIGURE_AXES",
+    "JERK_TIME_S",
+    "INERTIA_SETTING",
+    "SETTLE_S",
+    "SUBSTEPS",
+    "FIG8_START_POSE",
+    "FIG8_END_POSE",
+    "FIG8_DURATION_S",
+    "GATE_DURATION_S",
+    "TIE_PCT",
+    "AxisLimits",
+    "SegmentedProfile",
+    "MoveResult",
+    "SingleAxisExperiment",
+    "GateExperiment",
+    "ProfileMetrics",
+    "SensitivityCase",
+    "SensitivityStudy",
+    "axis_limits",
+    "plan_profile",
+    "via_velocities",
+    "segment_durations",
+    "single_axis",
+    "gate_move",
+    "metrics",
+    "parameter_sensitivity",
+    "move_sensitivity",
+]
+
+#: The three velocity profiles, as keys of :data:`optaccel.figures.STYLE`.
+KINDS = ("traditional_t", "s_curve", "optimal_t")
+
+#: Axis shown in each figure of the paper.
+FIGURE_AXES = {"fig8": "horizontal", "fig10": "waist", "fig11": "horizontal", "fig12": "vertical"}
+
+#: Time the S curve's jerk limit takes to reach ``amax`` [s]; a common jerk-time setting.
+JERK_TIME_S = 0.1
+
+#: Simulated time after a move, for the command's half-period lag and the loops' settling [s].
+SETTLE_S = 0.2
+
+#: Simulation points per controller period (the figures' time resolution, 0.25 ms at 1 ms).
+SUBSTEPS = 4
+
+#: Fig. 8's move takes the tool's radius from 1.4 m to 2.1 m at the gate's via height, in 2.5 s.
+FIG8_START_POSE = (1.4, 0.0, 0.24, 0.0)
+FIG8_END_POSE = (2.1, 0.0, 0.24, 0.0)
+FIG8_DURATION_S = 2.5
+
+#: Total duration of the gate move (Sec. 3.3) [s].
+GATE_DURATION_S = 8.0
+
+#: A peak counts as the lowest when within this many percentage points of the lowest (rounding).
+TIE_PCT = 1e-6
+
+
+@dataclass(frozen=True)
+class AxisLimits:
+    """Planning limits of one joint, in joint units (rad or m, per s).
+
+    Attributes
+    ----------
+    name : str
+        Axis name.
+    vmax, amax, jmax : float
+        Velocity, acceleration and jerk limits.
+    """
+
+    name: str
+    vmax: float
+    amax: float
+    jmax: float
+
+
+def axis_limits(params):
+    """The joints' planning limits from the motors and drives.
+
+    Parameters
+    ----------
+    params : RobotParameters
+
+    Returns
+    -------
+    tuple of AxisLimits
+        In the order of :data:`optaccel.parameters.AXES`: ``vmax = rated
+        speed / N``, ``amax = rated torque / (J_nominal N)``, ``jmax = amax /
+        JERK_TIME_S`` (``N`` the transmission ratio, ``J_nominal`` the
+        drive's inertia setting).
+    """
+    limits = []
+    for axis, tuning in zip(params.axes, drive_tunings(params)):
+        ratio = axis.transmission.ratio
+        amax = axis.motor.rated_torque_nm / (tuning.inertia_kgm2 * ratio)
+        limits.append(AxisLimits(axis.name, vmax=axis.motor.rated_speed_rad_s / ratio, amax=amax,
+                                 jmax=amax / JERK_TIME_S))
+    return tuple(limits)
+
+
+def plan_profile(kind, theta0, thetaf, tf, limits, *, v0=0.0, vf=0.0):
+    """One joint's move under the profile ``kind``.
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`KINDS`.
+    theta0, thetaf, tf, v0, vf : float
+        The move, as for :func:`optaccel.planner.plan`.
+    limits : AxisLimits
+
+    Returns
+    -------
+    Profile
+        :func:`optaccel.planner.plan`, :func:`optaccel.comparators.traditional_t` or
+        :func:`optaccel.comparators.s_curve` (jerk limit ``limits.jmax``).
+    """
+    bounds = dict(vmax=limits.vmax, amax=limits.amax, v0=v0, vf=vf)
+    if kind == "optimal_t":
+        return plan(theta0, thetaf, tf, **bounds)
+    if kind == "traditional_t":
+        return traditional_t(theta0, thetaf, tf, **bounds)
+    if kind == "s_curve":
+        return s_curve(theta0, thetaf, tf, jmax=limits.jmax, **bounds)
+    raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
+
+
+@dataclass(frozen=True)
+class SegmentedProfile:
+    """Profiles one after the other, a joint's move through via points.
+
+    Offers the :class:`optaccel.profiles.Profile` interface.
+
+    Attributes
+    ----------
+    segments : tuple of Profile
+        Each segment's profile, in its own time from 0.
+    """
+
+    segments: tuple
+
+    @property
+    def starts(self):
+        """Start time of each segment [s]."""
+        return np.concatenate(([0.0], np.cumsum([s.duration for s in self.segments])[:-1]))
+
+    @property
+    def duration(self):
+        """Total duration [s]."""
+        return float(sum(s.duration for s in self.segments))
+
+    @property
+    def peak_velocity(self):
+        """Largest ``|velocity|`` of any segment."""
+        return max(s.peak_velocity for s in self.segments)
+
+    @property
+    def peak_acceleration(self):
+        """Largest ``|acceleration|`` of any segment."""
+        return max(s.peak_acceleration for s in self.segments)
+
+    @property
+    def peak_jerk(self):
+        """Largest ``|jerk|`` of any segment (infinite where an acceleration jumps)."""
+        return max(s.peak_jerk for s in self.segments)
+
+    def sample(self, t):
+        """Position, velocity and acceleration at times ``t`` in ``[0, duration]`` [s]."""
+        t = np.asarray(t, dtype=float)
+        starts = self.starts
+        index = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
+        out = [np.empty_like(t) for _ in range(3)]
+        for k, segment in enumerate(self.segments):
+            mask = index == k
+            if mask.any():
+                local = np.clip(t[mask] - starts[k], 0.0, segment.duration)
+                for array, values in zip(out, segment.sample(local)):
+                    array[mask] = values
+        return tuple(out)
+
+
+def _sample_then_rest(profile, t):
+    """Sample a profile that ends at rest; after its end it holds the end position."""
+    inside = np.minimum(t, profile.duration)
+    position, velocity, acceleration = profile.sample(inside)
+    after = t > profile.duration
+    return position, np.where(after, 0.0, velocity), np.where(after, 0.0, acceleration)
+
+
+@dataclass(frozen=True)
+class MoveResult:
+    """The robot moved by one kind of profile, as simulated.
+
+    Attributes
+    ----------
+    kind : str
+        One of :data:`KINDS`.
+    time_s : ndarray, shape (n,)
+        Simulation time [s]: the move and :data:`SETTLE_S` after it.
+    joint_profiles : tuple of Profile
+        One per joint (order of :data:`optaccel.parameters.AXES`).
+    planned_joints : ndarray, shape (n, 4)
+        Planned joint positions [rad, m, m, rad].
+    actual_joints : ndarray, shape (n, 4)
+        Simulated joint positions; the planned ones for the axes not simulated.
+    responses : dict of str to ServoResponse
+        The simulated drives, by axis name.
+    """
+
+    kind: str
+    time_s: np.ndarray
+    joint_profiles: tuple
+    planned_joints: np.ndarray
+    actual_joints: np.ndarray
+    responses: dict
+
+    def peak_torque_pct(self, axis):
+        """Largest ``|torque %|`` of ``axis`` over the simulation."""
+        return self.responses[axis].peak_torque_pct
+
+
+def _simulate(params, profiles_by_kind, axes, *, settle_s, substeps, inertia_setting=1.0):
+    """Simulate the named axes of the robot under each kind's joint profiles.
+
+    All kinds and axes run as one python-control system; the axes not
+    named follow their plan exactly (their load torques still couple).
+    """
+    period = params.controller_period_s
+    duration = max(p.duration for profiles in profiles_by_kind.values() for p in profiles)
+    periods = math.ceil((duration + settle_s) / period - 1e-9)
+    time = np.arange(periods * substeps + 1) * (period / substeps)
+    columns = [AXES.index(a) for a in axes]
+    tunings = drive_tunings(params, inertia_setting=inertia_setting)
+    planned = {}
+    for kind, profiles in profiles_by_kind.items():
+        q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*(_sample_then_rest(p, time) for p in profiles)))
+        motor_acceleration = joint_to_motor(params, qdd)[:, columns]
+        planned[kind] = (q, joint_to_motor(params, q)[:, columns], motor_acceleration,
+                         load_torque(params, q, qd, qdd)[:, columns],
+                         plant_inertia(reflected_inertia(params, q)[:, columns], motor_acceleration))
+    kinds = tuple(profiles_by_kind)
+    stacked = [np.concatenate([planned[k][i] for k in kinds], axis=1) for i in (1, 2, 3)]
+    responses = simulate_axes([tunings[c] for _ in kinds for c in columns], *stacked,
+                              period_s=period, substeps=substeps,
+                              plant_inertia_kgm2=np.concatenate([planned[k][4] for k in kinds]))
+    ratios = transmission_ratios(params)
+    results = {}
+    for i, kind in enumerate(kinds):
+        mine = responses[i * len(columns):(i + 1) * len(columns)]
+        actual = planned[kind][0].copy()
+        for c, response in zip(columns, mine):
+            actual[:, c] = response.motor_position_rad / ratios[c]
+        results[kind] = MoveResult(kind=kind, time_s=time, joint_profiles=tuple(profiles_by_kind[kind]),
+                                   planned_joints=planned[kind][0], actual_joints=actual,
+                                   responses={r.name: r for r in mine})
+    return results
+
+
+@dataclass(frozen=True)
+class SingleAxisExperiment:
+    """Fig. 8: one axis moved alone under the three profiles.
+
+    Attributes
+    ----------
+    axis : str
+        The moving axis.
+    theta0, thetaf, tf : float
+        The joint's move [m or rad, s].
+    limits : AxisLimits
+    moves : dict of str to MoveResult
+        By kind; only ``axis`` is simulated, the others hold still.
+    """
+
+    axis: str
+    theta0: float
+    thetaf: float
+    tf: float
+    limits: AxisLimits
+    moves: dict
+
+    def peak_torque_pct(self):
+        """Largest ``|torque %|`` of the axis, by kind."""
+        return {kind: move.peak_torque_pct(self.axis) for kind, move in self.moves.items()}
+
+
+def single_axis(params=None, *, axis="horizontal", start_pose=FIG8_START_POSE, end_pose=FIG8_END_POSE,
+                tf=FIG8_DURATION_S, settle_s=SETTLE_S, substeps=SUBSTEPS, inertia_setting=1.0):
+    """Fig. 8: move one axis alone, same distance and time for each profile.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    axis : str
+        The axis that moves: its joint goes from the start to the end
+        pose's value; every other joint holds the start pose's.
+    start_pose, end_pose : sequence of 4 float
+        Tool poses ``(x [m], y [m], z [m], c [rad])``.
+    tf : float
+        Duration of the move [s].
+    settle_s : float
+        Time simulated after the move [s].
+    substeps : int
+        Simulation points per controller period.
+    inertia_setting : float
+        The drives' inertia setting relative to the identified one
+        (:func:`optaccel.servo.drive_tunings`).
+
+    Returns
+    -------
+    SingleAxisExperiment
+
+    Raises
+    ------
+    InfeasibleError
+        When a profile cannot make the move in ``tf``.
+    """
+    params = load_parameters() if params is None else params
+    if axis not in AXES:
+        raise ValueError(f"axis must be one of {AXES}, got {axis!r}")
+    start = inverse_kinematics(params, start_pose)
+    end_value = inverse_kinematics(params, end_pose)[AXES.index(axis)]
+    return _axis_move(params, axis, start, end_value, tf, axis_limits(params)[AXES.index(axis)],
+                      settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+
+
+def _axis_move(params, axis, start, end_value, tf, limits, *, settle_s, substeps, skip_infeasible=False,
+               inertia_setting=1.0):
+    """One joint from ``start`` to ``end_value`` in ``tf``, the others held; see :func:`single_axis`."""
+    column = AXES.index(axis)
+    end = np.array(start, dtype=float)
+    end[column] = end_value
+    check_strokes(params, end)
+    joint_limits = list(axis_limits(params))
+    joint_limits[column] = limits
+    profiles = {}
+    for kind in KINDS:
+        try:
+            profiles[kind] = tuple(plan_profile(kind, start[k], end[k], tf, joint_limits[k])
+                                   for k in range(4))
+        except InfeasibleError:
+            if not skip_infeasible:
+                raise
+    moves = (_simulate(params, profiles, (axis,), settle_s=settle_s, substeps=substeps,
+                       inertia_setting=inertia_setting) if profiles else {})
+    return SingleAxisExperiment(axis=axis, theta0=float(start[column]), thetaf=float(end_value),
+                                tf=float(tf), limits=limits, moves=moves)
+
+
+def via_velocities(joint_points, durations):
+    """Joint velocities at the via points: the usual heuristic.
+
+    Parameters
+    ----------
+    joint_points : array_like, shape (p, 4)
+        Joint positions of the path's points.
+    durations : array_like, shape (p - 1,)
+        Segment durations [s].
+
+    Returns
+    -------
+    ndarray, shape (p, 4)
+        Zero at the first and last point; at a via point the mean of the two
+        adjacent segments' mean velocities when they have the same sign, else
+        zero (the joint reverses or rests).
+    """
+    points = np.asarray(joint_points, dtype=float)
+    slopes = np.diff(points, axis=0) / np.asarray(durations, dtype=float)[:, None]
+    velocities = np.zeros_like(points)
+    same = np.sign(slopes[:-1]) * np.sign(slopes[1:]) > 0
+    velocities[1:-1] = np.where(same, 0.5 * (slopes[:-1] + slopes[1:]), 0.0)
+    return velocities
+
+
+def segment_durations(joint_points, limits, total_s):
+    """Segment durations in proportion to each segment's shortest time.
+
+    Parameters
+    ----------
+    joint_points : array_like, shape (p, 4)
+        Joint positions of the path's points.
+    limits : sequence of AxisLimits
+        Per joint.
+    total_s : float
+        Sum of the durations [s].
+
+    Returns
+    -------
+    ndarray, shape (p - 1,)
+        ``total_s * m_i / sum(m)`` with ``m_i`` the largest
+        :func:`optaccel.planner.min_time` of the joints in segment ``i``
+        (rest to rest).
+
+    Raises
+    ------
+    ValueError
+        When ``total_s`` is shorter than the sum of the shortest times.
+    """
+    points = np.asarray(joint_points, dtype=float)
+    shortest = np.array([max(min_time(a, b, vmax=lim.vmax, amax=lim.amax)
+                             for a, b, lim in zip(start, end, limits))
+                         for start, end in zip(points[:-1], points[1:])])
+    if total_s < shortest.sum():
+        raise ValueError(f"the path needs at least {shortest.sum():.6g} s, got total_s = {total_s!r}")
+    return total_s * shortest / shortest.sum()
+
+
+@dataclass(frozen=True)
+class GateExperiment:
+    """Figs. 9-12: the gate-shaped move, all axes, three profiles.
+
+    Attributes
+    ----------
+    points : ndarray, shape (p, 4)
+        Tool poses of the path ``(x, y, z [m], c [rad])``.
+    joint_points : ndarray, shape (p, 4)
+        Their joint positions.
+    durations_s : ndarray, shape (p - 1,)
+        Segment durations, the same for all profiles [s].
+    via_velocities : ndarray, shape (p, 4)
+        Joint velocities at the points (:func:`via_velocities`).
+    moves : dict of str to MoveResult
+        By kind; all four axes simulated.
+    commanded_path_m, actual_path_m : dict of str to ndarray, shape (n, 3)
+        Tool centre point ``(x, y, z)`` of the planned and the simulated
+        joints, by kind [m].
+    via_point_error_mm : dict of str to ndarray, shape (p,)
+        By kind, the distance from each point to the nearest sample of the
+        simulated path [mm].
+    """
+
+    points: np.ndarray
+    joint_points: np.ndarray
+    durations_s: np.ndarray
+    via_velocities: np.ndarray
+    moves: dict
+    commanded_path_m: dict
+    actual_path_m: dict
+    via_point_error_mm: dict
+
+    @property
+    def duration_s(self):
+        """Duration of the move [s] (without the settling after it)."""
+        return float(np.sum(self.durations_s))
+
+    @property
+    def max_via_point_error_mm(self):
+        """Largest ``via_point_error_mm`` over points and kinds [mm]."""
+        return float(max(np.max(e) for e in self.via_point_error_mm.values()))
+
+    def peak_torque_pct(self, axis):
+        """Largest ``|torque %|`` of ``axis``, by kind."""
+        return {kind: move.peak_torque_pct(axis) for kind, move in self.moves.items()}
+
+
+def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SETTLE_S,
+              substeps=SUBSTEPS, inertia_setting=1.0):
+    """Figs. 9-12: the gate move through the points in ``total_s``.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    points : array_like, shape (p, 4), optional
+        Tool poses ``(x, y, z [m], c [rad])``; default
+        ``params.required_points``, the gate move of Sec. 3.3.
+    total_s : float
+        Duration of the whole move [s].
+    settle_s : float
+        Time simulated after the move [s].
+    substeps : int
+        Simulation points per controller period.
+    inertia_setting : float
+        The drives' inertia setting relative to the identified one
+        (:func:`optaccel.servo.drive_tunings`).
+
+    Returns
+    -------
+    GateExperiment
+    """
+    params = load_parameters() if params is None else params
+    points = np.array(params.required_points if points is None else points, dtype=float)
+    if points.ndim != 2 or points.shape[1] != 4 or len(points) < 2:
+        raise ValueError(f"points must have shape (p, 4) with p >= 2, got {points.shape}")
+    joints = inverse_kinematics(params, points)
+    # the waist takes the short way between points (atan2 wraps at pi)
+    joints[:, 0] = np.unwrap(joints[:, 0])
+    joints[:, 3] = points[:, 3] - joints[:, 0]
+    limits = axis_limits(params)
+    durations = segment_durations(joints, limits, total_s)
+    velocities = via_velocities(joints, durations)
+    profiles = {}
+    for kind in KINDS:
+        profiles[kind] = tuple(
+            SegmentedProfile(tuple(
+                plan_profile(kind, joints[i, k], joints[i + 1, k], durations[i], limits[k],
+                             v0=velocities[i, k], vf=velocities[i + 1, k])
+                for i in range(len(durations))))
+            for k in range(4))
+
+    moves = _simulate(params, profiles, AXES, settle_s=settle_s, substeps=substeps,
+                      inertia_setting=inertia_setting)
+    commanded, actual, errors = {}, {}, {}
+    for kind, move in moves.items():
+        commanded[kind] = forward_kinematics(params, move.planned_joints)[:, :3]
+        actual[kind] = forward_kinematics(params, move.actual_joints)[:, :3]
+        distance = np.linalg.norm(actual[kind][None, :, :] - points[:, None, :3], axis=-1)
+        errors[kind] = distance.min(axis=1) * 1e3
+    return GateExperiment(points=points, joint_points=joints, durations_s=durations,
+                          via_velocities=velocities, moves=moves, commanded_path_m=commanded,
+                          actual_path_m=actual, via_point_error_mm=errors)
+
+
+@dataclass(frozen=True)
+class ProfileMetrics:
+    """Beyond the paper: what each profile costs one axis.
+
+    Attributes
+    ----------
+    kind, axis : str
+    peak_torque_pct, rms_torque_pct : float
+        Largest ``|torque %|`` and its RMS over the simulation [%].
+    energy_j : float
+        Positive mechanical work of the motor [J].
+    peak_tracking_error : float
+        Largest ``|planned - actual|`` joint position [m or rad].
+    peak_jerk : float
+        The profile's largest ``|jerk|`` [m/s^3 or rad/s^3]; infinite for a
+        T curve, whose acceleration jumps.
+    peak_torque_rate_pct_s : float
+        Largest ``|d torque % / dt|`` of the drive [%/s]: the jerk the
+        mechanism actually feels, finite through the loops' bandwidth.
+    """
+
+    kind: str
+    axis: str
+    peak_torque_pct: float
+    rms_torque_pct: float
+    energy_j: float
+    peak_tracking_error: float
+    peak_jerk: float
+    peak_torque_rate_pct_s: float
+
+
+def metrics(experiment, params=None):
+    """RMS torque, energy, tracking error and jerk of each kind and simulated axis.
+
+    Parameters
+    ----------
+    experiment : SingleAxisExperiment or GateExperiment
+    params : RobotParameters, optional
+        The parameters the experiment ran with (for the transmission
+        ratios); default :func:`optaccel.parameters.load_parameters`.
+
+    Returns
+    -------
+    tuple of ProfileMetrics
+        Kinds in the order of :data:`KINDS`, axes in the order simulated.
+    """
+    params = load_parameters() if params is None else params
+    rows = []
+    for kind in KINDS:
+        move = experiment.moves[kind]
+        for name, response in move.responses.items():
+            ratio = params.axis(name).transmission.ratio
+            rows.append(ProfileMetrics(
+                kind=kind, axis=name, peak_torque_pct=response.peak_torque_pct,
+                rms_torque_pct=response.rms_torque_pct, energy_j=response.energy_j,
+                peak_tracking_error=response.peak_tracking_error_rad / ratio,
+                peak_jerk=move.joint_profiles[AXES.index(name)].peak_jerk,
+                peak_torque_rate_pct_s=response.peak_torque_rate_pct_s))
+    return tuple(rows)
+
+
+@dataclass(frozen=True)
+class SensitivityCase:
+    """One variant of the model or the move, and whether the paper's claim holds.
+
+    Attributes
+    ----------
+    label : str
+        What was varied, e.g. ``"bodies.payload_mass x 1.5"``.
+    figure : str
+        ``"fig8"``, ``"fig10"``, ``"fig11"`` or ``"fig12"``.
+    axis : str
+        The figure's axis.
+    peak_torque_pct : dict of str to float
+        By kind; NaN where the profile does not exist (infeasible).
+    note : str
+        Why the variant could not run, or ``""``.
+    """
+
+    label: str
+    figure: str
+    axis: str
+    peak_torque_pct: dict
+    note: str = ""
+
+    @property
+    def margin_pct(self):
+        """Lowest other peak minus the optimal T's [percentage points]; NaN if not comparable."""
+        optimal = self.peak_torque_pct.get("optimal_t", math.nan)
+        others = [v for k, v in self.peak_torque_pct.items() if k != "optimal_t" and math.isfinite(v)]
+        return min(others) - optimal if others and math.isfinite(optimal) else math.nan
+
+    @property
+    def holds(self):
+        """True if the optimal T has the lowest peak (ties within :data:`TIE_PCT`), None if not comparable."""
+        margin = self.margin_pct
+        return None if math.isnan(margin) else bool(margin >= -TIE_PCT)
+
+
+@dataclass(frozen=True)
+class SensitivityStudy:
+    """Cases of a sensitivity study.
+
+    Attributes
+    ----------
+    cases : tuple of SensitivityCase
+    """
+
+    cases: tuple
+
+    @property
+    def failures(self):
+        """The cases where another profile has a lower peak than the optimal T."""
+        return tuple(c for c in self.cases if c.holds is False)
+
+    @property
+    def skipped(self):
+        """The cases that could not be compared (invalid variant or infeasible profile)."""
+        return tuple(c for c in self.cases if c.holds is None)
+
+
+def _figure_cases(label, params, settle_s, substeps, inertia_setting=1.0):
+    """Figs. 8 and 10-12 with the given parameters, as sensitivity cases."""
+    cases = []
+    options = dict(settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+    fig8 = single_axis(params, **options).peak_torque_pct()
+    cases.append(SensitivityCase(label, "fig8", FIGURE_AXES["fig8"], fig8))
+    gate = gate_move(params, **options)
+    for figure in ("fig10", "fig11", "fig12"):
+        axis = FIGURE_AXES[figure]
+        cases.append(SensitivityCase(label, figure, axis, gate.peak_torque_pct(axis)))
+    return cases
+
+
+def _skipped_cases(label, note):
+    nan = {kind: math.nan for kind in KINDS}
+    return [SensitivityCase(label, figure, axis, dict(nan), note) for figure, axis in FIGURE_AXES.items()]
+
+
+#: Pseudo-path of :func:`parameter_sensitivity`: the drives' inertia setting (not in the file).
+INERTIA_SETTING = "servo.inertia_setting"
+
+#: Link lengths scaled together in :func:`parameter_sensitivity`, keeping ``la ld = lb lc``.
+_LINKED_LENGTHS = {"geometry.la": ("geometry.la", "geometry.lb"),
+                   "geometry.lc": ("geometry.lc", "geometry.ld")}
+
+
+def parameter_sensitivity(paths=None, factors=(0.5, 1.5), *, settle_s=SETTLE_S, substeps=2,
+                          progress=None):
+    """Figs. 8 and 10-12 with each assumed parameter scaled.
+
+    Parameters
+    ----------
+    paths : sequence of str, optional
+        Dotted parameter paths; default every one of
+        :func:`optaccel.parameters.assumed_parameters` and
+        :data:`INERTIA_SETTING` (the drives' inertia setting, an assumption
+        of :mod:`optaccel.servo`).  ``geometry.la`` scales ``lb`` with it
+        and ``geometry.lc`` scales ``ld`` (the pantograph condition);
+        ``geometry.lb`` and ``geometry.ld`` are then not varied alone.
+    factors : sequence of float
+        Scale factors, each applied alone.
+    settle_s, substeps : float, int
+        As for :func:`gate_move` (two points per period suffice for peaks).
+    progress : callable, optional
+        Called with no argument after each variant (a progress bar's update).
+
+    Returns
+    -------
+    SensitivityStudy
+        Four cases per variant; a variant the parameter loader rejects
+        (e.g. a point out of reach) or a profile that becomes infeasible is
+        kept, with NaN peaks and the reason in ``note``.
+    """
+    if paths is None:
+        paths = [p for p in assumed_parameters() if p not in ("geometry.lb", "geometry.ld")]
+        paths.append(INERTIA_SETTING)
+    cases = []
+    for path in paths:
+        for factor in factors:
+            label = f"{path} x {factor:g}"
+            try:
+                if path == INERTIA_SETTING:
+                    cases.extend(_figure_cases(label, load_parameters(), settle_s, substeps, factor))
+                else:
+                    scale = {p: factor for p in _LINKED_LENGTHS.get(path, (path,))}
+                    cases.extend(_figure_cases(label, load_parameters(scale=scale), settle_s, substeps))
+            except (ValueError, InfeasibleError) as error:
+                cases.extend(_skipped_cases(label, str(error)))
+            if progress is not None:
+                progress()
+    return SensitivityStudy(tuple(cases))
+
+
+def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
+                     distance_fractions=(0.05, 0.25, 0.6), duration_ratios=(1.05, 1.3, 2.0, 4.0),
+                     vmax_fractions=(0.3, 1.0), settle_s=SETTLE_S, substeps=2):
+    """Single-axis moves of other distances, durations and velocity limits.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    axes : sequence of str
+        Each moves alone, centred on its stroke, the other joints at Fig.
+        8's start pose.
+    distance_fractions : sequence of float
+        Distance as a fraction of the axis's stroke.
+    duration_ratios : sequence of float
+        ``tf`` over the move's shortest feasible time (:func:`optaccel.planner.min_time`).
+    vmax_fractions : sequence of float
+        Velocity limit as a fraction of :func:`axis_limits`' ``vmax``.
+    settle_s, substeps : float, int
+        As for :func:`single_axis`.
+
+    Returns
+    -------
+    SensitivityStudy
+        One case per combination (``figure`` is ``"fig8"``, ``axis`` the
+        axis moved); a kind infeasible in ``tf`` (the S curve, whose jerk
+        limit needs more time than the T curves) has a NaN peak and is
+        named in ``note``.
+    """
+
+
+    params = load_parameters() if params is None else params
+    start = inverse_kinematics(params, FIG8_START_POSE)
+    base_limits = axis_limits(params)
+    cases = []
+    for axis in axes:
+        k = AXES.index(axis)
+        stroke = params.axis(axis)
+        middle, span = 0.5 * (stroke.stroke_min + stroke.stroke_max), stroke.stroke_max - stroke.stroke_min
+        for fraction in distance_fractions:
+            begin, end = middle - 0.5 * fraction * span, middle + 0.5 * fraction * span
+            q0 = start.copy()
+            q0[k] = begin
+            for vmax_fraction in vmax_fractions:
+                limits = dataclasses.replace(base_limits[k], vmax=base_limits[k].vmax * vmax_fraction)
+                shortest = min_time(begin, end, vmax=limits.vmax, amax=limits.amax)
+                for ratio in duration_ratios:
+                    label = (f"{axis}: distance {fraction:g} x stroke, tf {ratio:g} x shortest, "
+                             f"vmax {vmax_fraction:g} x rated")
+                    result = _axis_move(params, axis, q0, end, ratio * shortest, limits,
+                                        settle_s=settle_s, substeps=substeps, skip_infeasible=True)
+                    peaks = {kind: math.nan for kind in KINDS} | result.peak_torque_pct()
+                    missing = [kind for kind in KINDS if kind not in result.moves]
+                    note = f"infeasible in tf: {', '.join(missing)}" if missing else ""
+                    cases.append(SensitivityCase(label, "fig8", axis, peaks, note))
+    return SensitivityStudy(tuple(cases))

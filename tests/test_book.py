@@ -1,0 +1,86 @@
+# test_book.py - the book's structure: toc, page names, paper figures, stored outputs
+"""The book's contract: what its pages and notebooks must contain.
+
+These checks read the sources (``_toc.yml``, ``_config.yml``, the notebooks);
+the built pages are checked in a browser by ``test_browser.py``.
+"""
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+TOC = yaml.safe_load((ROOT / "_toc.yml").read_text())
+CONFIG = yaml.safe_load((ROOT / "_config.yml").read_text())
+
+
+def toc_files():
+    files = [TOC["root"]]
+    for part in TOC["parts"]:
+        files += [chapter["file"] for chapter in part["chapters"]]
+    return files
+
+
+def source(name):
+    for suffix in (".ipynb", ".md"):
+        path = ROOT / (name + suffix)
+        if path.exists():
+            return path
+    raise FileNotFoundError(name)
+
+
+def notebooks():
+    return sorted((ROOT / "notebooks").glob("*.ipynb"))
+
+
+def test_every_toc_entry_exists_and_every_notebook_is_in_the_toc():
+    """Check the toc against the files: nothing missing, no notebook left out."""
+    listed = {source(name).resolve() for name in toc_files()}
+    assert set(p.resolve() for p in notebooks()) <= listed
+
+
+def test_numbered_parts_and_required_pages():
+    """Check numbered parts I-IV and the report, errata, assumptions and cite pages."""
+    captions = [part["caption"] for part in TOC["parts"]]
+    for numeral in ("Part I:", "Part II:", "Part III:", "Part IV:"):
+        part = next(p for p in TOC["parts"] if p["caption"].startswith(numeral))
+        assert part.get("numbered") is True, part
+    names = " ".join(toc_files())
+    for word in ("report", "errata", "assumptions", "cite"):
+        assert word in names, (word, captions)
+
+
+def test_config_executes_and_serves_math_offline():
+    """Check forced execution, the offline MathJax extension, bibliography, launch buttons."""
+    assert CONFIG["execute"]["execute_notebooks"] == "force"
+    assert "offline_mathjax" in CONFIG["sphinx"]["local_extensions"]
+    assert CONFIG["bibtex_bibfiles"] and CONFIG["only_build_toc_files"] is True
+    assert CONFIG["launch_buttons"]["binderhub_url"] and CONFIG["launch_buttons"]["colab_url"]
+    assert (ROOT / "binder" / "requirements.txt").exists()
+
+
+@pytest.mark.parametrize("path", notebooks(), ids=lambda p: p.name)
+def test_notebook_is_stored_with_outputs(path):
+    """Check every code cell was run and stored with its outputs, without errors."""
+    nb = json.loads(path.read_text())
+    code = [cell for cell in nb["cells"] if cell["cell_type"] == "code"]
+    assert code, path
+    for cell in code:
+        assert cell.get("execution_count") is not None, (path.name, cell["source"][:80])
+        assert not any(o.get("output_type") == "error" for o in cell.get("outputs", [])), path.name
+    assert any(cell.get("outputs") for cell in code), path.name
+
+
+def test_each_paper_figure_is_a_named_figure():
+    """Check that figures 1-12 each appear once as a named figure fig-paper-N."""
+    names = []
+    for path in notebooks():
+        for cell in json.loads(path.read_text())["cells"]:
+            figure = cell.get("metadata", {}).get("mystnb", {}).get("figure", {})
+            if "name" in figure:
+                names.append(figure["name"])
+    paper = sorted((n for n in names if re.fullmatch(r"fig-paper-\d+", n)), key=lambda n: int(n[10:]))
+    assert paper == [f"fig-paper-{n}" for n in range(1, 13)], paper
