@@ -6,6 +6,8 @@ the batch invariants); every random generator is seeded, so a failure
 reproduces exactly and prints its input.
 """
 
+import math
+
 import numpy as np
 import pytest
 from hypothesis import settings
@@ -40,3 +42,13 @@ def row(move, i):
 @pytest.fixture
 def row_of():
     return row
+
+
+def random_joint_states(params, rng, n):
+    """Joint positions over the strokes, with the velocities and accelerations of a fast move."""
+    low = np.array([max(a.stroke_min, -math.pi) for a in params.axes])
+    high = np.array([min(a.stroke_max, math.pi) for a in params.axes])
+    q = rng.uniform(low, high, (n, 4))
+    qd = rng.normal(0.0, 1.0, (n, 4)) * [1.0, 0.1, 0.1, 2.0]
+    qdd = rng.normal(0.0, 1.0, (n, 4)) * [2.0, 0.5, 0.5, 5.0]
+    return q, qd, qdd

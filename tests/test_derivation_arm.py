@@ -7,7 +7,6 @@ integrated with the derived equations conserves its energy.
 """
 
 import inspect
-import math
 import time
 
 import numpy as np
@@ -17,6 +16,7 @@ from scipy.integrate import solve_ivp
 
 from optaccel import dynamics, kinematics
 from optaccel.derivation import arm
+from conftest import random_joint_states
 from optaccel.parameters import load_parameters
 
 N_RANDOM = 400
@@ -62,16 +62,6 @@ def compiled(params, symbols):
         "joint_forces": numeric(list(arm.joint_forces()), s.joints, s.joints_d, s.joints_dd),
         "motor_torques": numeric(list(arm.motor_torques()), s.joints, s.joints_d, s.joints_dd),
     }
-
-
-def random_joint_states(params, rng, n):
-    """Joint positions over the strokes with the velocities and accelerations of a fast move."""
-    low = np.array([max(a.stroke_min, -math.pi) for a in params.axes])
-    high = np.array([min(a.stroke_max, math.pi) for a in params.axes])
-    q = rng.uniform(low, high, (n, 4))
-    qd = rng.normal(0.0, 1.0, (n, 4)) * [1.0, 0.1, 0.1, 2.0]
-    qdd = rng.normal(0.0, 1.0, (n, 4)) * [2.0, 0.5, 0.5, 5.0]
-    return q, qd, qdd
 
 
 def arm_coordinates(params, q):

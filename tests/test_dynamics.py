@@ -8,6 +8,7 @@ import pytest
 
 import optaccel
 from optaccel import dynamics, kinematics
+from conftest import random_joint_states
 from optaccel.parameters import load_parameters
 
 N_RANDOM = 2_000
@@ -27,16 +28,6 @@ def payload_only():
                                             "turntable_inertia", "wrist_mass", "gripper_mass",
                                             "gripper_inertia")]
     return load_parameters(scale={path: 1e-12 for path in paths})
-
-
-def random_states(params, rng, n):
-    """Joint positions over the strokes, velocities and accelerations of a fast move."""
-    low = np.array([max(a.stroke_min, -math.pi) for a in params.axes])
-    high = np.array([min(a.stroke_max, math.pi) for a in params.axes])
-    q = rng.uniform(low, high, (n, 4))
-    qd = rng.normal(0.0, 1.0, (n, 4)) * [1.0, 0.1, 0.1, 2.0]
-    qdd = rng.normal(0.0, 1.0, (n, 4)) * [2.0, 0.5, 0.5, 5.0]
-    return q, qd, qdd
 
 
 def potential_energy(params, q):
@@ -88,7 +79,7 @@ def test_point_payload_reference_values(payload_only):
 def test_mass_matrix_symmetric_positive_definite(params):
     """Check that M(q) is symmetric positive definite at seeded random poses."""
     rng = np.random.default_rng(101)
-    q, _, _ = random_states(params, rng, N_RANDOM)
+    q, _, _ = random_joint_states(params, rng, N_RANDOM)
     matrix = dynamics.mass_matrix(params, q)
     np.testing.assert_allclose(matrix, np.swapaxes(matrix, -1, -2), rtol=1e-13, atol=1e-9)
     eigenvalues = np.linalg.eigvalsh(matrix)
@@ -100,7 +91,7 @@ def test_mass_matrix_symmetric_positive_definite(params):
 def test_forces_are_linear_in_acceleration(params):
     """Check Q(q, qd, qdd) - Q(q, qd, 0) == M(q) qdd."""
     rng = np.random.default_rng(102)
-    q, qd, qdd = random_states(params, rng, N_RANDOM)
+    q, qd, qdd = random_joint_states(params, rng, N_RANDOM)
     difference = dynamics.joint_forces(params, q, qd, qdd) - dynamics.joint_forces(params, q, qd, 0 * qdd)
     np.testing.assert_allclose(difference, np.einsum("nij,nj->ni", dynamics.mass_matrix(params, q), qdd),
                                rtol=1e-10, atol=1e-8)
@@ -109,7 +100,7 @@ def test_forces_are_linear_in_acceleration(params):
 def test_gravity_is_the_gradient_of_the_potential(params):
     """Check g(q) against central differences of a potential built from Fig. 1's points."""
     rng = np.random.default_rng(103)
-    q, _, _ = random_states(params, rng, 200)
+    q, _, _ = random_joint_states(params, rng, 200)
     h = 1e-6
     gradient = np.zeros_like(q)
     for k in range(4):
@@ -138,7 +129,7 @@ def test_power_balance_along_a_trajectory(params):
 def test_torque_at_rest_is_gravity_torque(params):
     """Check inverse_dynamics(q, 0, 0) == g(q) / (N eta), zero on waist and gripper."""
     rng = np.random.default_rng(104)
-    q, _, _ = random_states(params, rng, N_RANDOM)
+    q, _, _ = random_joint_states(params, rng, N_RANDOM)
     zero = np.zeros_like(q)
     at_rest = dynamics.inverse_dynamics(params, q, zero, zero)
     ratios = dynamics.transmission_ratios(params)
@@ -160,7 +151,7 @@ def test_transmission_ratios_and_round_trip(params):
     np.testing.assert_allclose(dynamics.transmission_ratios(params), expected, rtol=1e-15)
     assert expected[1] == pytest.approx(2 * 2 * math.pi / 0.010, rel=1e-12)
     rng = np.random.default_rng(105)
-    q, _, _ = random_states(params, rng, 100)
+    q, _, _ = random_joint_states(params, rng, 100)
     np.testing.assert_allclose(dynamics.motor_to_joint(params, dynamics.joint_to_motor(params, q)), q,
                                rtol=1e-15, atol=1e-15)
 
@@ -168,7 +159,7 @@ def test_transmission_ratios_and_round_trip(params):
 def test_reflected_inertia_is_the_response_to_unit_motor_acceleration(params):
     """Check reflected_inertia against the torque a unit motor acceleration takes from rest."""
     rng = np.random.default_rng(106)
-    q, _, _ = random_states(params, rng, 50)
+    q, _, _ = random_joint_states(params, rng, 50)
     inertia = dynamics.reflected_inertia(params, q)
     ratios = dynamics.transmission_ratios(params)
     zero = np.zeros_like(q)
@@ -205,7 +196,7 @@ def test_efficiency_follows_the_power_direction(params):
 def test_forward_dynamics_inverts_inverse_dynamics(params):
     """Check forward_dynamics(q, qd, inverse_dynamics(q, qd, qdd)) == qdd at random states."""
     rng = np.random.default_rng(107)
-    q, qd, qdd = random_states(params, rng, N_RANDOM)
+    q, qd, qdd = random_joint_states(params, rng, N_RANDOM)
     torque = dynamics.inverse_dynamics(params, q, qd, qdd)
     back = dynamics.forward_dynamics(params, q, qd, torque)
     np.testing.assert_allclose(back, qdd, rtol=1e-9, atol=1e-9)

@@ -74,14 +74,14 @@ def joint_forces(params, q, qd, qdd):
     """
     q, qd, qdd = np.broadcast_arrays(*(_joints(v) for v in (q, qd, qdd)))
     arm = _Arm(params, q, qd)
-    theta_d, psi_d = qd[..., 0], qd[..., 3]
+    theta_d = qd[..., 0]
     theta_dd, psi_dd = qdd[..., 0], qdd[..., 3]
     # arm-angle accelerations from the slider accelerations: s = S(alpha, beta) gives
     # sdd = S qdd_arm + (dS/dt) qd_arm, so qdd_arm = K (sdd - (dS/dt) qd_arm)
     slider_dd = qdd[..., 1:3] - arm.slider_bias_acceleration
     alpha_dd, beta_dd = np.moveaxis(np.einsum("...ij,...j->...i", arm.jacobian, slider_dd), -1, 0)
     # d'Alembert on the point masses, in cylindrical coordinates of the turning arm plane
-    radius, height = arm.radius, arm.height
+    radius = arm.radius
     radius_dd = (arm.radius_a * alpha_dd[..., None] + arm.radius_b * beta_dd[..., None]
                  + arm.radius_bias)
     height_dd = (arm.height_a * alpha_dd[..., None] + arm.height_b * beta_dd[..., None]
