@@ -40,6 +40,8 @@ sphinx:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
   config:
+    html_static_path: [book/_static]
+    html_css_files: [optaccel.css]
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     bibtex_reference_style: author_year

@@ -76,3 +76,24 @@ def test_console_script_is_installed():
     assert script.exists()
     result = subprocess.run([str(script), "--version"], capture_output=True, text=True, timeout=60)
     assert result.returncode == 0 and result.stdout.startswith("optaccel ")
+
+
+@pytest.mark.parametrize("flag, value", [("--v0", "-1e-3"), ("--thetaf", "-1e-1"), ("--vf", "-.5E-1"),
+                                         ("--theta0", "-2e-1")])
+def test_negative_numbers_in_scientific_notation(flag, value):
+    """Check that -1e-3 is read as a number, not as an option (argparse alone refuses it)."""
+    args = {"--theta0": "0", "--thetaf": "1", "--tf": "2", "--vmax": "0.8", "--amax": "2"}
+    args[flag] = value
+    out = io.StringIO()
+    assert main(["plan", *[x for kv in args.items() for x in kv], "--json"], out=out) == 0
+    data = json.loads(out.getvalue())
+    move = {k.strip("-"): float(v) for k, v in args.items()}
+    assert data["a"] == plan(**move).a
+
+
+def test_readme_names_are_reachable_after_import_optaccel():
+    """Check that the README's calls work after a plain `import optaccel`."""
+    code = ("import optaccel; optaccel.paper.plan_as_printed(0.0, 1.0, 2.0, vmax=0.8, amax=2.0);"
+            "optaccel.min_time(0.0, 1.0, vmax=0.8, amax=2.0)")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr

@@ -134,7 +134,7 @@ def test_joint_trajectory_against_finite_differences(params):
 def test_out_of_stroke_is_named(params):
     """Check that an unreachable pose raises ValueError naming the axis and the sample."""
     poses = np.array([params.required_points[0], (3.0, 0.0, 0.0, 0.0)])
-    with pytest.raises(ValueError, match=r"joint position \(1,\).*horizontal = 0\.6 m outside its stroke"):
+    with pytest.raises(ValueError, match=r"sample \(1,\).*horizontal = 0\.6 m outside its stroke"):
         kinematics.inverse_kinematics(params, poses)
     q = kinematics.inverse_kinematics(params, poses, check=False)
     assert q[1, 2] == pytest.approx(0.6, rel=1e-15)

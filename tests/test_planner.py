@@ -142,3 +142,28 @@ def test_scale_invariance(length_scale, time_scale):
                                     p.vc * time_scale / length_scale],
                                    [ref.t1, ref.t2, ref.a, ref.vc], rtol=1e-12, err_msg=str(scaled))
         assert p.case == ref.case
+
+
+@pytest.mark.parametrize("move, needle", [
+    (dict(theta0=0.0, thetaf=1.0, tf=10.0, vmax=1.0, amax=1e-320), "amax"),
+    (dict(theta0=0.0, thetaf=1.0, tf=10.0, vmax=1e-310, amax=1.0), "vmax"),
+    (dict(theta0=-1e308, thetaf=1e308, tf=4.0, vmax=1e308, amax=1e308), "overflows"),
+    (dict(theta0=0.0, thetaf=1.0, tf=1e200, vmax=1.0, amax=1.0), "double precision"),
+    (dict(theta0=0.0, thetaf=1.0, tf=1e160, vmax=1.0, amax=1.0), "double precision"),
+])
+def test_moves_beyond_double_precision_are_rejected(move, needle):
+    """Check that a move whose numbers leave double precision is refused, never answered wrongly."""
+    with pytest.raises(ValueError, match=needle) as info:
+        plan(**move)
+    assert not isinstance(info.value, InfeasibleError) and "\n" not in str(info.value)
+    assert optaccel.plan_batch(**move).case[()] == "invalid"
+    if move["tf"] == 10.0 or move["theta0"] != 0.0:
+        with pytest.raises(ValueError):
+            optaccel.min_time(**{k: v for k, v in move.items() if k != "tf"})
+
+
+def test_infeasible_message_keeps_enough_digits():
+    """Check that a duration just below min_time is not rounded onto it in the message."""
+    with pytest.raises(InfeasibleError) as info:
+        plan(0.0, 1.0, 1.6499999, vmax=0.8, amax=2.0)
+    assert "tf = 1.6499999 s" in str(info.value) and "> amax = 2 " in str(info.value)

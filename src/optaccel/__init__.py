@@ -14,6 +14,7 @@ Public API:
 * :mod:`optaccel.paper` -- the procedure exactly as printed.
 """
 
+from optaccel import paper  # noqa: F401  (optaccel.paper.plan_as_printed, as documented)
 from optaccel.comparators import s_curve, time_optimal_s_curve, traditional_t
 from optaccel.planner import BatchPlan, InfeasibleError, feasible_durations, min_time, plan, plan_batch
 from optaccel.profiles import Profile, RampProfile, SProfile, TProfile

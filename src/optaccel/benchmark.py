@@ -68,8 +68,8 @@ class BenchmarkResult:
             "  time vs Ruckig (target <= 5x)",
             f"{'optaccel.plan_batch':26s}{self.batch_ns:10.1f} ns{self.batch_speedup:9.1f}x"
             "  rate vs Ruckig (target >= 10x)",
-            f"({self.moves} moves per call, {self.segments} batch segments, "
-            f"{self.ruckig_failures} moves where Ruckig raised)",
+            f"({self.moves} moves per call, {self.segments} batch segments; Ruckig raised on "
+            f"{self.ruckig_failures} of the moves, which are left out of both per-call timings)",
         ])
 
 

@@ -177,8 +177,10 @@ def check_strokes(params, q):
         if outside.any():
             i = int(np.argmax(outside))
             unit = "m" if axis.is_linear else "rad"
-            index = tuple(int(j) for j in np.unravel_index(i, q.shape[:-1])) if q.ndim > 1 else ()
-            raise ValueError(f"joint position {index} {flat[i].tolist()}: {axis.name} = {flat[i, k]:.6g} "
+            where = (f"sample {tuple(int(j) for j in np.unravel_index(i, q.shape[:-1]))}"
+                     if q.ndim > 1 else "joint position")
+            shown = "[" + ", ".join(f"{x:.6g}" for x in flat[i]) + "]"
+            raise ValueError(f"{where} {shown}: {axis.name} = {flat[i, k]:.6g} "
                              f"{unit} outside its stroke [{axis.stroke_min:.6g}, "
                              f"{axis.stroke_max:.6g}] {unit}")
 

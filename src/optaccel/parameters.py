@@ -560,7 +560,8 @@ class _Reader:
         if not valid:
             rule = {"positive": "> 0", "nonnegative": ">= 0", "fraction": "in [0, 1]",
                     "efficiency": "in (0, 1]"}[kind]
-            raise _FieldError(path, f"must be {rule}, got {value!r} {unit}")
+            shown = f"{value:.6g}" + ("" if unit == "1" else f" {unit}")
+            raise _FieldError(path, f"must be {rule}, got {shown}")
         return value * _UNITS[unit][1]
 
     def _section(self, name, schema, parent=None, prefix=""):

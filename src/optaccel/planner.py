@@ -39,6 +39,7 @@ agree row by row.  It does not hold the comparators (see
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,6 +61,7 @@ __all__ = [
 LIMIT_RTOL = 1e-12
 
 _CASE_NAMES = ("triangle", "trapezoid", "infeasible", "invalid")
+_FLOAT_MIN = sys.float_info.min
 
 
 class InfeasibleError(ValueError):
@@ -84,7 +86,7 @@ class InfeasibleError(ValueError):
         self.next_time = next_time
 
 
-def _check_move(theta0, thetaf, tf, vmax, amax, v0, vf, _inf=math.inf):
+def _check_move(theta0, thetaf, tf, vmax, amax, v0, vf, _inf=math.inf, _min=sys.float_info.min):
     """Validate a move; return it as floats or raise ValueError naming the argument."""
     try:
         move = (float(theta0), float(thetaf), float(tf), float(vmax), float(amax), float(v0), float(vf))
@@ -93,8 +95,9 @@ def _check_move(theta0, thetaf, tf, vmax, amax, v0, vf, _inf=math.inf):
     if move is not None:
         theta0, thetaf, tf, vmax, amax, v0, vf = move
         # NaN fails every comparison, so this one test admits only valid moves
-        if (-_inf < theta0 < _inf and -_inf < thetaf < _inf and 0.0 < tf < _inf
-                and 0.0 < vmax < _inf and 0.0 < amax < _inf and abs(v0) <= vmax and abs(vf) <= vmax):
+        if (-_inf < theta0 < _inf and -_inf < thetaf < _inf and _min <= tf < _inf
+                and _min <= vmax < _inf and _min <= amax < _inf and abs(v0) <= vmax and abs(vf) <= vmax
+                and -_inf < thetaf - theta0 < _inf):
             return move
     _explain_invalid(dict(theta0=theta0, thetaf=thetaf, tf=tf, vmax=vmax, amax=amax, v0=v0, vf=vf))
 
@@ -112,10 +115,13 @@ def _explain_invalid(values):
     for name in ("tf", "vmax", "amax"):
         if values[name] <= 0.0:
             raise ValueError(f"{name} must be > 0, got {values[name]!r}")
+        if values[name] < sys.float_info.min:
+            raise ValueError(f"{name} = {values[name]!r} is below the smallest normal double "
+                             f"({sys.float_info.min:.3g}); express the move in other units")
     for name in ("v0", "vf"):
         if abs(values[name]) > values["vmax"]:
             raise ValueError(f"|{name}| = {abs(values[name])!r} exceeds vmax = {values['vmax']!r}")
-    raise AssertionError("unreachable: the move was valid")  # pragma: no cover
+    raise ValueError("thetaf - theta0 overflows double precision; express the move in other units")
 
 
 def _solve(distance, tf, v0, vf, vmax):
@@ -152,6 +158,27 @@ def _solve(distance, tf, v0, vf, vmax):
     return sign * (scale / ramp_time), t1, max(t1, tf - ramp_time * f), sign * vmax
 
 
+_RANGE_MESSAGE = ("the move's acceleration lies outside double precision (below {:.3g}); "
+                  "express the move in other units")
+
+
+def _classify(distance, tf, vmax, amax, v0, vf):
+    """Solve one validated move: ``(code, solution)`` with the codes of :class:`BatchPlan`.
+
+    Code 0 triangle, 1 trapezoid, 2 infeasible (``solution`` is what
+    :func:`_solve` returned), 3 not representable: the acceleration
+    underflows to a subnormal or to zero although the move is not at
+    constant velocity (then position and time would lose their precision).
+    """
+    solution = _solve(distance, tf, v0, vf, vmax)
+    if solution is None or abs(solution[0]) > amax * (1.0 + LIMIT_RTOL):
+        return 2, solution
+    a = abs(solution[0])
+    if a < _FLOAT_MIN and (a > 0.0 or distance / tf != 0.5 * (v0 + vf) or v0 != vf):
+        return 3, solution
+    return (0 if solution[1] == solution[2] else 1), solution
+
+
 def plan(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
     """Minimum-acceleration T profile of duration ``tf``.
 
@@ -182,16 +209,19 @@ def plan(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
         ``|v0|`` or ``|vf| > vmax``), naming the argument.
     """
     theta0, thetaf, tf, vmax, amax, v0, vf = _check_move(theta0, thetaf, tf, vmax, amax, v0, vf)
-    solution = _solve(thetaf - theta0, tf, v0, vf, vmax)
-    if solution is None or abs(solution[0]) > amax * (1.0 + LIMIT_RTOL):
+    code, solution = _classify(thetaf - theta0, tf, vmax, amax, v0, vf)
+    if code == 2:
         raise _infeasible(theta0, thetaf, tf, vmax, amax, v0, vf, solution)
+    if code == 3:
+        raise ValueError(_RANGE_MESSAGE.format(_FLOAT_MIN))
     a, t1, t2, vc = solution
-    return TProfile._trusted(theta0, thetaf, tf, v0, vf, t1, t2, a, vc,
-                             "triangle" if t1 == t2 else "trapezoid")
+    return TProfile._trusted(theta0, thetaf, tf, v0, vf, t1, t2, a, vc, _CASE_NAMES[code])
 
 
 def _infeasible(theta0, thetaf, tf, vmax, amax, v0, vf, solution):
     intervals = _feasible_intervals(thetaf - theta0, v0, vf, vmax, amax)
+    if not intervals:
+        return ValueError(_RANGE_MESSAGE.format(_FLOAT_MIN))
     shortest = intervals[0][0]
     following = next((lo if lo > tf else tf) for lo, hi in intervals if hi >= tf)
     if solution is None:
@@ -200,12 +230,12 @@ def _infeasible(theta0, thetaf, tf, vmax, amax, v0, vf, solution):
                f"reaches vmax = {vmax:.6g} (velocity limit)")
     else:
         limit = "acceleration"
-        why = (f"it needs |a| = {abs(solution[0]):.6g} > amax = {amax:.6g} (acceleration limit"
+        why = (f"it needs |a| = {abs(solution[0]):.10g} > amax = {amax:.10g} (acceleration limit"
                + (", cruising at vmax)" if solution[1] != solution[2] else ")"))
     where = f"the shortest feasible tf is {shortest:.9g} s"
     if following > shortest:
-        where += f"; tf = {tf:.6g} s lies in a blocked interval, feasible again from {following:.9g} s"
-    return InfeasibleError(f"move infeasible in tf = {tf:.6g} s: {why}; {where}",
+        where += f"; tf = {tf:.10g} s lies in a blocked interval, feasible again from {following:.9g} s"
+    return InfeasibleError(f"move infeasible in tf = {tf:.10g} s: {why}; {where}",
                            limit=limit, min_time=shortest, next_time=following)
 
 
@@ -291,7 +321,10 @@ def feasible_durations(theta0, thetaf, *, vmax, amax, v0=0.0, vf=0.0):
         more than one (a blocked interval between them).
     """
     theta0, thetaf, _, vmax, amax, v0, vf = _check_move(theta0, thetaf, 1.0, vmax, amax, v0, vf)
-    return _feasible_intervals(thetaf - theta0, v0, vf, vmax, amax)
+    intervals = _feasible_intervals(thetaf - theta0, v0, vf, vmax, amax)
+    if not intervals:
+        raise ValueError(_RANGE_MESSAGE.format(_FLOAT_MIN))
+    return intervals
 
 
 def min_time(theta0, thetaf, *, vmax, amax, v0=0.0, vf=0.0):
@@ -350,14 +383,12 @@ def plan_batch(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
             part = slice(start, min(n, start + _CHUNK))
             _solve_chunk(*(x[part] for x in flat), t1[part], t2[part], a[part], vc[part], code[part])
     for i in np.flatnonzero(code == _RETRY):
-        move = [float(x[i]) for x in flat]
-        solution = _solve(move[1] - move[0], move[2], move[5], move[6], move[3])
-        if solution is None or not abs(solution[0]) <= move[4] * (1.0 + LIMIT_RTOL):
-            t1[i] = t2[i] = a[i] = vc[i] = np.nan
-            code[i] = 2
-        else:
+        theta0_i, thetaf_i, tf_i, vmax_i, amax_i, v0_i, vf_i = (float(x[i]) for x in flat)
+        code[i], solution = _classify(thetaf_i - theta0_i, tf_i, vmax_i, amax_i, v0_i, vf_i)
+        if code[i] <= 1:
             a[i], t1[i], t2[i], vc[i] = solution
-            code[i] = 0 if t1[i] == t2[i] else 1
+        else:
+            t1[i] = t2[i] = a[i] = vc[i] = np.nan
     case = _CASE_OBJECTS[code].reshape(shape)
     return BatchPlan(t1.reshape(shape), t2.reshape(shape), a.reshape(shape), vc.reshape(shape),
                      case, (code <= 1).reshape(shape))
@@ -370,8 +401,8 @@ _TINY = float(np.finfo(float).smallest_subnormal)
 
 def _solve_chunk(theta0, thetaf, tf, vmax, amax, v0, vf, t1, t2, a, vc, code):
     """:func:`_solve` plus the limit checks on 1-D arrays; fills the outputs in place."""
-    valid = (np.isfinite(theta0) & np.isfinite(thetaf) & np.isfinite(tf) & (tf > 0)
-             & np.isfinite(vmax) & (vmax > 0) & np.isfinite(amax) & (amax > 0)
+    valid = (np.isfinite(thetaf - theta0) & np.isfinite(tf) & (tf >= _FLOAT_MIN)
+             & np.isfinite(vmax) & (vmax >= _FLOAT_MIN) & np.isfinite(amax) & (amax >= _FLOAT_MIN)
              & (np.abs(v0) <= vmax) & (np.abs(vf) <= vmax))
     mean_velocity = (thetaf - theta0) / tf
     w = mean_velocity - 0.5 * (v0 + vf)
@@ -405,7 +436,8 @@ def _solve_chunk(theta0, thetaf, tf, vmax, amax, v0, vf, t1, t2, a, vc, code):
     # the squares above lose precision beyond these magnitudes: the scalar
     # path (math.hypot) takes those rows, and any row that came out non-finite
     big = np.maximum(two_w, np.abs(dv_m))
-    retry = valid & (~np.isfinite(t1 + t2 + a_m) | (big > 1e150) | ((big < 1e-150) & (big > 0)))
+    retry = valid & (~np.isfinite(t1 + t2 + a_m) | (big > 1e150) | ((big < 1e-150) & (big > 0))
+                     | (a_m < _FLOAT_MIN))
     nan_if_infeasible = 0.0 / feasible
     for x in (t1, t2, a, vc):
         x += nan_if_infeasible
