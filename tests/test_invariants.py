@@ -210,3 +210,19 @@ def test_extreme_scales():
         np.testing.assert_allclose([p.t1, p.t2, p.a, p.vc],
                                    [result.t1[i], result.t2[i], result.a[i], result.vc[i]],
                                    rtol=1e-11, atol=0, err_msg=str(args))
+
+
+def test_batch_sends_few_rows_to_the_scalar_path(monkeypatch):
+    """Check that plan_batch solves ordinary rows vectorised: at most 0.1 % go to the scalar path.
+
+    A structural guard of plan_batch's speed, not a timing: a change that
+    routes a whole class of ordinary rows to the per-row fallback fails here.
+    """
+    import optaccel.planner as planner
+
+    calls = []
+    original = planner._classify
+    monkeypatch.setattr(planner, "_classify", lambda *args: calls.append(args) or original(*args))
+    move = random_moves(np.random.default_rng(5), 100_000)
+    plan_batch(**move)
+    assert len(calls) <= 100, f"{len(calls)} rows took the scalar path, e.g. {calls[:3]}"

@@ -434,10 +434,12 @@ def _solve_chunk(theta0, thetaf, tf, vmax, amax, v0, vf, t1, t2, a, vc, code):
     np.multiply(sign, np.minimum(vc_m, vmax), out=vc)
     feasible = valid & (triangle | (mean_m < vmax)) & (a_m <= amax * (1.0 + LIMIT_RTOL))
     # the squares above lose precision beyond these magnitudes: the scalar
-    # path (math.hypot) takes those rows, and any row that came out non-finite
+    # path (math.hypot) takes those rows, any row that came out non-finite, and
+    # any feasible row whose acceleration underflows (_classify marks it invalid)
     big = np.maximum(two_w, np.abs(dv_m))
+    tiny = feasible & (a_m < _FLOAT_MIN) & ((a_m > 0) | (two_w != 0) | (dv_m != 0))
     retry = valid & (~np.isfinite(t1 + t2 + a_m) | (big > 1e150) | ((big < 1e-150) & (big > 0))
-                     | (a_m < _FLOAT_MIN))
+                     | tiny)
     nan_if_infeasible = 0.0 / feasible
     for x in (t1, t2, a, vc):
         x += nan_if_infeasible
