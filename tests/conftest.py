@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from hypothesis import settings
 
+from optaccel.parameters import load_parameters
 from optaccel.sampling import random_moves  # noqa: F401  (re-exported for the tests)
 
 settings.register_profile("optaccel", derandomize=True, max_examples=300, deadline=None,
@@ -27,6 +28,12 @@ def pytest_addoption(parser):
 @pytest.fixture
 def cases(request):
     return request.config.getoption("--cases")
+
+
+@pytest.fixture(scope="session")
+def params():
+    """The packaged robot parameters (frozen, so one instance serves every test)."""
+    return load_parameters()
 
 
 @pytest.fixture

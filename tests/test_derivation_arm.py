@@ -17,15 +17,9 @@ from scipy.integrate import solve_ivp
 from optaccel import dynamics, kinematics
 from optaccel.derivation import arm
 from conftest import random_joint_states
-from optaccel.parameters import load_parameters
 
 N_RANDOM = 400
 DERIVATION_BUDGET_S = 20.0
-
-
-@pytest.fixture(scope="module")
-def params():
-    return load_parameters()
 
 
 @pytest.fixture(scope="module")

@@ -15,11 +15,6 @@ N_RANDOM = 2_000
 
 
 @pytest.fixture(scope="module")
-def params():
-    return load_parameters()
-
-
-@pytest.fixture(scope="module")
 def payload_only():
     """Every body but the payload made negligible (1e-12 of its value): a point mass at F."""
     paths = [f"bodies.{link}.{field}" for link in ("big_arm", "link_bc", "link_ce", "forearm")

@@ -26,11 +26,6 @@ from optaccel.parameters import AXES, load_parameters  # noqa: E402
 
 
 @pytest.fixture(scope="module")
-def params():
-    return load_parameters()
-
-
-@pytest.fixture(scope="module")
 def fig8_result(params):
     return experiments.single_axis(params)
 

@@ -7,14 +7,8 @@ import numpy as np
 import pytest
 
 from optaccel import kinematics
-from optaccel.parameters import load_parameters
 
 N_RANDOM = 20_000
-
-
-@pytest.fixture(scope="module")
-def params():
-    return load_parameters()
 
 
 def random_joints(params, rng, n):

@@ -26,11 +26,6 @@ GATE_POINTS = [(2100, 0, -240, 0), (1900, 0, 240, 0), (0, 1900, 240, 0), (0, 210
 
 
 @pytest.fixture(scope="module")
-def params():
-    return load_parameters()
-
-
-@pytest.fixture(scope="module")
 def text():
     return resources.files("optaccel").joinpath("data", "palletizer.toml").read_text(encoding="utf-8")
 

@@ -31,11 +31,6 @@ DRIVE = DriveTuning(name="test", rated_torque_nm=6.0, inertia_kgm2=2.76e-3, roto
                     current_bandwidth_rad_s=2 * math.pi * 1000.0)
 
 
-@pytest.fixture(scope="module")
-def params():
-    return load_parameters()
-
-
 def grid(duration_s):
     return np.arange(round(duration_s / PERIOD) * SUBSTEPS + 1) * (PERIOD / SUBSTEPS)
 
