@@ -240,8 +240,8 @@ def _infeasible(theta0, thetaf, tf, vmax, amax, v0, vf, solution):
 
 
 def _is_feasible(distance, tf, v0, vf, vmax, amax):
-    solution = _solve(distance, tf, v0, vf, vmax)
-    return solution is not None and abs(solution[0]) <= amax * (1.0 + LIMIT_RTOL)
+    # within the limits; an acceleration that underflows (code 3) is well within them
+    return _classify(distance, tf, vmax, amax, v0, vf)[0] != 2
 
 
 def _feasible_intervals(distance, v0, vf, vmax, amax):
