@@ -34,7 +34,7 @@ bench: $(STAMP)
 # Re-resolve the lock from pyproject's dependencies (needs the package registry).
 lock:
 	rm -rf /tmp/optaccel-lock && $(PYTHON) -m venv /tmp/optaccel-lock
-	/tmp/optaccel-lock/bin/pip install --quiet "setuptools>=75" ".[book,test]"
+	/tmp/optaccel-lock/bin/pip install --quiet "setuptools>=75" ".[book,test,lint,lab,pdf]"
 	{ echo "# Exact pins of every package that 'make' installs into .venv (Python 3.11)."; \
 	  echo "# Regenerate with: make lock   (pip freeze --all of a venv made from pyproject's deps)"; \
 	  /tmp/optaccel-lock/bin/pip freeze --all --exclude-editable | grep -vE '^(pip|optaccel)[= ]'; } > requirements.lock

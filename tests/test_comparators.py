@@ -10,10 +10,10 @@ import math
 
 import numpy as np
 import pytest
+from conftest import random_moves, row
 from ruckig import InputParameter, Result, Ruckig, Trajectory
 
 import optaccel
-from conftest import random_moves, row
 from optaccel import InfeasibleError, Profile, feasible_durations, min_time, plan, s_curve, traditional_t
 
 

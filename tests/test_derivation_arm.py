@@ -12,11 +12,11 @@ import time
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import random_joint_states
 from scipy.integrate import solve_ivp
 
 from optaccel import dynamics, kinematics
 from optaccel.derivation import arm
-from conftest import random_joint_states
 
 N_RANDOM = 400
 DERIVATION_BUDGET_S = 20.0

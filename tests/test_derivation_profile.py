@@ -18,8 +18,8 @@ import time
 import numpy as np
 import pytest
 import sympy as sp
-
 from conftest import random_moves, row
+
 from optaccel import feasible_durations, min_time, plan_batch
 from optaccel.derivation import profile as P
 from optaccel.planner import _solve

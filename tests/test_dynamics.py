@@ -5,10 +5,10 @@ import math
 
 import numpy as np
 import pytest
+from conftest import random_joint_states
 
 import optaccel
 from optaccel import dynamics, kinematics
-from conftest import random_joint_states
 from optaccel.parameters import load_parameters
 
 N_RANDOM = 2_000

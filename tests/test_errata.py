@@ -14,12 +14,11 @@ import re
 import numpy as np
 import pytest
 import sympy as sp
-
 from conftest import random_moves, row
+
 from optaccel.derivation import Erratum, arm, errata
 from optaccel.derivation import profile as P
-from optaccel.derivation.errata import (PRINTED, VERDICTS, agree, derived_equation,
-                                       printed_equation)
+from optaccel.derivation.errata import PRINTED, VERDICTS, agree, derived_equation, printed_equation
 from optaccel.paper import plan_as_printed
 
 # By hand: eq. 5 is absent; eq. 13 divides by 2c where the quadratic formula for eq. 10 needs
@@ -76,6 +75,7 @@ def double_last_symbol(text):
 def test_agree_detects_a_changed_formula_and_accepts_a_rearranged_one(number):
     """Check agree(): a doubled symbol differs; the sides swapped or both scaled by 3 agree."""
     from sympy.parsing.sympy_parser import parse_expr
+
     from optaccel.derivation.errata import _comparable, _namespace
 
     derived = derived_equation(number)

@@ -11,9 +11,10 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
-
 from conftest import random_moves, row
+from hypothesis import given
+from hypothesis import strategies as st
+
 from optaccel import InfeasibleError, plan, plan_batch
 
 RTOL = 1e-9

@@ -11,8 +11,8 @@ never below the true one and exceeds it by the discretisation error.  Hence:
 
 import numpy as np
 import pytest
-
 from conftest import random_moves, row
+
 from optaccel import InfeasibleError, plan
 from optaccel.optimality import lp_min_peak_acceleration
 

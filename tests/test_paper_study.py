@@ -12,12 +12,19 @@ import time
 
 import numpy as np
 import pytest
-
 from conftest import random_moves, row
-from optaccel import InfeasibleError, plan, plan_batch
-from optaccel.paper import (PRINTED_REASONS, STUDY_GROUPS, STUDY_RTOL, compare_with_corrected,
-                            plan_as_printed, plan_as_printed_batch, study_moves)
 from test_invariants import integrate_end_state
+
+from optaccel import InfeasibleError, plan, plan_batch
+from optaccel.paper import (
+    PRINTED_REASONS,
+    STUDY_GROUPS,
+    STUDY_RTOL,
+    compare_with_corrected,
+    plan_as_printed,
+    plan_as_printed_batch,
+    study_moves,
+)
 
 # substrings of the scalar procedure's reasons, by PrintedBatch.reason code
 REASON_TEXT = {1: "non-finite", 2: "exceeds amax", 3: "negative discriminant", 4: "divides by c",

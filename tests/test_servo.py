@@ -20,8 +20,16 @@ from optaccel import experiments, traditional_t
 from optaccel.dynamics import gravity_torque, reflected_inertia, transmission_ratios
 from optaccel.kinematics import inverse_kinematics
 from optaccel.parameters import AXES, load_parameters
-from optaccel.servo import (STATES, DriveTuning, closed_loop, drive_tunings, reference_commands,
-                            plant_inertia, rest_state, simulate_axes)
+from optaccel.servo import (
+    STATES,
+    DriveTuning,
+    closed_loop,
+    drive_tunings,
+    plant_inertia,
+    reference_commands,
+    rest_state,
+    simulate_axes,
+)
 
 PERIOD = 1e-3
 SUBSTEPS = 4

@@ -17,7 +17,21 @@ derive and to check, not to plan.
 
 from optaccel.derivation.errata import Erratum, errata
 from optaccel.derivation.profile import (
-    boundary_conditions, branch_condition, cruise_at_limit, cruise_conditions, cruise_family,
-    cruise_solution, duration_candidates, equal_velocity_triangle, mirror_map, no_cruise_conditions,
-    phase_states, sign_rule, switch_time_coefficients, switch_time_quadratic, switch_time_roots,
-    triangle_quadratic, triangle_solution)
+    boundary_conditions,
+    branch_condition,
+    cruise_at_limit,
+    cruise_conditions,
+    cruise_family,
+    cruise_solution,
+    duration_candidates,
+    equal_velocity_triangle,
+    mirror_map,
+    no_cruise_conditions,
+    phase_states,
+    sign_rule,
+    switch_time_coefficients,
+    switch_time_quadratic,
+    switch_time_roots,
+    triangle_quadratic,
+    triangle_solution,
+)
