@@ -19,7 +19,7 @@ import matplotlib.figure  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from optaccel import experiments, figures, min_time, plan  # noqa: E402
+from optaccel import experiments, figures, min_time, plan, sensitivity  # noqa: E402
 from optaccel.experiments import KINDS  # noqa: E402
 from optaccel.kinematics import forward_kinematics  # noqa: E402
 from optaccel.parameters import AXES, load_parameters  # noqa: E402
@@ -201,7 +201,7 @@ def test_metrics_beyond_the_paper(fig8_result, params):
 
 def test_parameter_sensitivity_sample(params):
     """Check the study's structure on two parameters, including a variant the loader refuses."""
-    study = experiments.parameter_sensitivity(
+    study = sensitivity.parameter_sensitivity(
         ["bodies.payload_mass", "axes.horizontal.efficiency"], factors=(0.5, 1.5))
     labels = sorted({c.label for c in study.cases})
     assert labels == ["axes.horizontal.efficiency x 0.5", "axes.horizontal.efficiency x 1.5",
@@ -218,7 +218,7 @@ def test_parameter_sensitivity_sample(params):
 
 def test_move_sensitivity_sample(params):
     """Check a small grid of moves: near the shortest time the S curve is infeasible and named."""
-    study = experiments.move_sensitivity(params, axes=("horizontal",), distance_fractions=(0.2,),
+    study = sensitivity.move_sensitivity(params, axes=("horizontal",), distance_fractions=(0.2,),
                                          duration_ratios=(1.01, 2.0), vmax_fractions=(1.0,))
     assert len(study.cases) == 2
     tight, slack = study.cases

@@ -6,9 +6,6 @@
   the optimal T curve.
 * :func:`gate_move` -- Figs. 9-12: the gate-shaped pick-and-place move
   through the four points of Sec. 3.3 in 8 s, all axes together.
-* :func:`parameter_sensitivity`, :func:`move_sensitivity` -- does "the
-  optimal T curve has the lowest torque peak" survive a +-50 % change of
-  every assumed parameter, and other moves?
 * :func:`metrics` -- beyond the paper: RMS torque, energy, tracking error
   and jerk of every profile.
 
@@ -49,7 +46,6 @@ Every result is a frozen dataclass; nothing here draws
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -58,7 +54,7 @@ import numpy as np
 from optaccel.comparators import s_curve, traditional_t
 from optaccel.dynamics import joint_to_motor, load_torque, reflected_inertia, transmission_ratios
 from optaccel.kinematics import check_strokes, forward_kinematics, inverse_kinematics
-from optaccel.parameters import AXES, assumed_parameters, load_parameters
+from optaccel.parameters import AXES, load_parameters
 from optaccel.planner import InfeasibleError, min_time, plan
 from optaccel.servo import drive_tunings, plant_inertia, simulate_axes
 
@@ -66,7 +62,6 @@ __all__ = [
     "KINDS",
     "FIGURE_AXES",
     "JERK_TIME_S",
-    "INERTIA_SETTING",
     "SETTLE_S",
     "SUBSTEPS",
     "FIG8_START_POSE",
@@ -80,8 +75,6 @@ __all__ = [
     "SingleAxisExperiment",
     "GateExperiment",
     "ProfileMetrics",
-    "SensitivityCase",
-    "SensitivityStudy",
     "axis_limits",
     "plan_profile",
     "via_velocities",
@@ -89,8 +82,6 @@ __all__ = [
     "single_axis",
     "gate_move",
     "metrics",
-    "parameter_sensitivity",
-    "move_sensitivity",
 ]
 
 #: The three velocity profiles, as keys of :data:`optaccel.figures.STYLE`.
@@ -636,192 +627,13 @@ def metrics(experiment, params=None):
     return tuple(rows)
 
 
-@dataclass(frozen=True)
-class SensitivityCase:
-    """One variant of the model or the move, and whether the paper's claim holds.
-
-    Attributes
-    ----------
-    label : str
-        What was varied, e.g. ``"bodies.payload_mass x 1.5"``.
-    figure : str
-        ``"fig8"``, ``"fig10"``, ``"fig11"`` or ``"fig12"``.
-    axis : str
-        The figure's axis.
-    peak_torque_pct : dict of str to float
-        By kind; NaN where the profile does not exist (infeasible).
-    note : str
-        Why the variant could not run, or ``""``.
-    """
-
-    label: str
-    figure: str
-    axis: str
-    peak_torque_pct: dict
-    note: str = ""
-
-    @property
-    def margin_pct(self):
-        """Lowest other peak minus the optimal T's [percentage points]; NaN if not comparable."""
-        optimal = self.peak_torque_pct.get("optimal_t", math.nan)
-        others = [v for k, v in self.peak_torque_pct.items() if k != "optimal_t" and math.isfinite(v)]
-        return min(others) - optimal if others and math.isfinite(optimal) else math.nan
-
-    @property
-    def holds(self):
-        """True if the optimal T has the lowest peak (ties within :data:`TIE_PCT`), None if not comparable."""
-        margin = self.margin_pct
-        return None if math.isnan(margin) else bool(margin >= -TIE_PCT)
+_MOVED = ("SensitivityCase", "SensitivityStudy", "INERTIA_SETTING", "parameter_sensitivity", "move_sensitivity")
 
 
-@dataclass(frozen=True)
-class SensitivityStudy:
-    """Cases of a sensitivity study.
+def __getattr__(name):
+    # The sensitivity studies moved to optaccel.sensitivity; the old names keep working.
+    if name in _MOVED:
+        from optaccel import sensitivity
 
-    Attributes
-    ----------
-    cases : tuple of SensitivityCase
-    """
-
-    cases: tuple
-
-    @property
-    def failures(self):
-        """The cases where another profile has a lower peak than the optimal T."""
-        return tuple(c for c in self.cases if c.holds is False)
-
-    @property
-    def skipped(self):
-        """The cases that could not be compared (invalid variant or infeasible profile)."""
-        return tuple(c for c in self.cases if c.holds is None)
-
-
-def _figure_cases(label, params, settle_s, substeps, inertia_setting=1.0):
-    """Figs. 8 and 10-12 with the given parameters, as sensitivity cases."""
-    cases = []
-    options = dict(settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
-    fig8 = single_axis(params, **options).peak_torque_pct()
-    cases.append(SensitivityCase(label, "fig8", FIGURE_AXES["fig8"], fig8))
-    gate = gate_move(params, **options)
-    for figure in ("fig10", "fig11", "fig12"):
-        axis = FIGURE_AXES[figure]
-        cases.append(SensitivityCase(label, figure, axis, gate.peak_torque_pct(axis)))
-    return cases
-
-
-def _skipped_cases(label, note):
-    nan = {kind: math.nan for kind in KINDS}
-    return [SensitivityCase(label, figure, axis, dict(nan), note) for figure, axis in FIGURE_AXES.items()]
-
-
-#: Pseudo-path of :func:`parameter_sensitivity`: the drives' inertia setting (not in the file).
-INERTIA_SETTING = "servo.inertia_setting"
-
-#: Link lengths scaled together in :func:`parameter_sensitivity`, keeping ``la ld = lb lc``.
-_LINKED_LENGTHS = {"geometry.la": ("geometry.la", "geometry.lb"),
-                   "geometry.lc": ("geometry.lc", "geometry.ld")}
-
-
-def parameter_sensitivity(paths=None, factors=(0.5, 1.5), *, settle_s=SETTLE_S, substeps=2,
-                          progress=None):
-    """Figs. 8 and 10-12 with each assumed parameter scaled.
-
-    Parameters
-    ----------
-    paths : sequence of str, optional
-        Dotted parameter paths; default every one of
-        :func:`optaccel.parameters.assumed_parameters` and
-        :data:`INERTIA_SETTING` (the drives' inertia setting, an assumption
-        of :mod:`optaccel.servo`).  ``geometry.la`` scales ``lb`` with it
-        and ``geometry.lc`` scales ``ld`` (the pantograph condition);
-        ``geometry.lb`` and ``geometry.ld`` are then not varied alone.
-    factors : sequence of float
-        Scale factors, each applied alone.
-    settle_s, substeps : float, int
-        As for :func:`gate_move` (two points per period suffice for peaks).
-    progress : callable, optional
-        Called with no argument after each variant (a progress bar's update).
-
-    Returns
-    -------
-    SensitivityStudy
-        Four cases per variant; a variant the parameter loader rejects
-        (e.g. a point out of reach) or a profile that becomes infeasible is
-        kept, with NaN peaks and the reason in ``note``.
-    """
-    if paths is None:
-        paths = [p for p in assumed_parameters() if p not in ("geometry.lb", "geometry.ld")]
-        paths.append(INERTIA_SETTING)
-    cases = []
-    for path in paths:
-        for factor in factors:
-            label = f"{path} x {factor:g}"
-            try:
-                if path == INERTIA_SETTING:
-                    cases.extend(_figure_cases(label, load_parameters(), settle_s, substeps, factor))
-                else:
-                    scale = {p: factor for p in _LINKED_LENGTHS.get(path, (path,))}
-                    cases.extend(_figure_cases(label, load_parameters(scale=scale), settle_s, substeps))
-            except (ValueError, InfeasibleError) as error:
-                cases.extend(_skipped_cases(label, str(error)))
-            if progress is not None:
-                progress()
-    return SensitivityStudy(tuple(cases))
-
-
-def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
-                     distance_fractions=(0.05, 0.25, 0.6), duration_ratios=(1.05, 1.3, 2.0, 4.0),
-                     vmax_fractions=(0.3, 1.0), settle_s=SETTLE_S, substeps=2):
-    """Single-axis moves of other distances, durations and velocity limits.
-
-    Parameters
-    ----------
-    params : RobotParameters, optional
-        Default :func:`optaccel.parameters.load_parameters`.
-    axes : sequence of str
-        Each moves alone, centred on its stroke, the other joints at Fig.
-        8's start pose.
-    distance_fractions : sequence of float
-        Distance as a fraction of the axis's stroke.
-    duration_ratios : sequence of float
-        ``tf`` over the move's shortest feasible time (:func:`optaccel.planner.min_time`).
-    vmax_fractions : sequence of float
-        Velocity limit as a fraction of :func:`axis_limits`' ``vmax``.
-    settle_s, substeps : float, int
-        As for :func:`single_axis`.
-
-    Returns
-    -------
-    SensitivityStudy
-        One case per combination (``figure`` is ``"fig8"``, ``axis`` the
-        axis moved); a kind infeasible in ``tf`` (the S curve, whose jerk
-        limit needs more time than the T curves) has a NaN peak and is
-        named in ``note``.
-    """
-
-
-    params = load_parameters() if params is None else params
-    start = inverse_kinematics(params, FIG8_START_POSE)
-    base_limits = axis_limits(params)
-    cases = []
-    for axis in axes:
-        k = AXES.index(axis)
-        stroke = params.axis(axis)
-        middle, span = 0.5 * (stroke.stroke_min + stroke.stroke_max), stroke.stroke_max - stroke.stroke_min
-        for fraction in distance_fractions:
-            begin, end = middle - 0.5 * fraction * span, middle + 0.5 * fraction * span
-            q0 = start.copy()
-            q0[k] = begin
-            for vmax_fraction in vmax_fractions:
-                limits = dataclasses.replace(base_limits[k], vmax=base_limits[k].vmax * vmax_fraction)
-                shortest = min_time(begin, end, vmax=limits.vmax, amax=limits.amax)
-                for ratio in duration_ratios:
-                    label = (f"{axis}: distance {fraction:g} x stroke, tf {ratio:g} x shortest, "
-                             f"vmax {vmax_fraction:g} x rated")
-                    result = _axis_move(params, axis, q0, end, ratio * shortest, limits,
-                                        settle_s=settle_s, substeps=substeps, skip_infeasible=True)
-                    peaks = {kind: math.nan for kind in KINDS} | result.peak_torque_pct()
-                    missing = [kind for kind in KINDS if kind not in result.moves]
-                    note = f"infeasible in tf: {', '.join(missing)}" if missing else ""
-                    cases.append(SensitivityCase(label, "fig8", axis, peaks, note))
-    return SensitivityStudy(tuple(cases))
+        return getattr(sensitivity, name)
+    raise AttributeError(f"module 'optaccel.experiments' has no attribute {name!r}")
