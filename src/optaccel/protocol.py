@@ -1,0 +1,566 @@
+# protocol.py - the paper's torque claim over its protocol space, and the protocol as an assumption
+"""Where does "the optimal T curve loads the drives least" hold?
+
+The paper compares three profiles of the same move and duration at one
+protocol point: both comparators run at the axis's acceleration limit.
+This module varies the protocol itself:
+
+* :func:`protocol_study` -- single-axis moves of every moving axis over
+  distances, durations (``tf`` over the move's shortest time) and the
+  comparators' acceleration limit (from the smallest that still makes
+  ``tf`` up to ``amax``), each simulated on the drives; every case says
+  whether the optimal T has the lowest peak torque.
+* :func:`monitor_peak` -- the peak as the paper's measuring chain would
+  report it: the drive's displayed torque (a first-order display filter)
+  polled over RS-485 every few tens of milliseconds.
+* :func:`explain_failures` -- each failing case rerun with one cause
+  removed (the drive's inertia setting at the pose's inertia, no torque
+  feed-forward), and the velocity loop's share of the torque isolated.
+* :func:`protocol_table` -- every protocol choice of the experiments, from
+  the code's constants, for the assumptions page.
+
+**What is a theorem and what is simulated.**  For a pure inertia load
+(constant ``J``, no gravity, friction or velocity terms) the torque is
+``J * acceleration``, so the profile with the smallest peak acceleration
+has the smallest peak torque of *every* profile of that duration -- the
+linear program of :mod:`optaccel.optimality` shows that no profile of the
+same duration has a lower peak acceleration than :func:`optaccel.plan`.
+The simulation decides only the second-order effects: gravity, friction,
+pose-dependent inertia, the fixed inertia setting of the feed-forward and
+the loops' transients.
+
+Nothing here draws (:mod:`optaccel.figures` does).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.signal import lfilter
+
+from optaccel.comparators import s_curve, time_optimal_s_curve, traditional_t
+from optaccel.dynamics import reflected_inertia
+from optaccel.experiments import (
+    FIG8_DURATION_S,
+    FIG8_END_POSE,
+    FIG8_START_POSE,
+    GATE_DURATION_S,
+    JERK_TIME_S,
+    KINDS,
+    SETTLE_S,
+    SUBSTEPS,
+    TIE_PCT,
+    _simulate,
+    axis_limits,
+    segment_durations,
+    via_velocities,
+)
+from optaccel.kinematics import inverse_kinematics
+from optaccel.parameters import AXES, load_parameters
+from optaccel.planner import InfeasibleError, min_time, plan
+from optaccel.servo import drive_tunings, plant_inertia
+
+__all__ = [
+    "PROTOCOL_AXES",
+    "DISTANCE_FRACTIONS",
+    "DURATION_RATIOS",
+    "ACCEL_STEPS",
+    "MONITOR_FILTER_S",
+    "MONITOR_POLL_S",
+    "ProtocolCase",
+    "ProtocolStudy",
+    "FailureCause",
+    "protocol_study",
+    "monitor_peak",
+    "explain_failures",
+    "protocol_table",
+]
+
+#: The axes that move in the paper's experiments (the gripper only turns the tool).
+PROTOCOL_AXES = ("waist", "vertical", "horizontal")
+
+#: Move distances as fractions of each axis's stroke, centred on the stroke.
+DISTANCE_FRACTIONS = (0.05, 0.25, 0.6, 0.9)
+
+#: ``tf`` over the move's shortest feasible time; denser near 1, where the claim is at risk.
+DURATION_RATIOS = (1.02, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.5, 1.75, 2.0, 3.0, 4.0)
+
+#: Comparator acceleration limits per move, log-spaced from the smallest that makes tf to amax.
+ACCEL_STEPS = 6
+
+#: Time constant of the drive's torque display, an assumption (a common monitor filter) [s].
+MONITOR_FILTER_S = 0.010
+
+#: Polling period of the torque monitor over RS-485, an assumption (Sec. 3's P0-01 readout) [s].
+MONITOR_POLL_S = 0.050
+
+#: Poll phases averaged by :func:`monitor_peak`.
+_PHASES = 10
+
+#: Simulation points per controller period of the study (two suffice for peaks).
+_STUDY_SUBSTEPS = 2
+
+
+@dataclass(frozen=True)
+class ProtocolCase:
+    """One move and one comparator acceleration limit, simulated.
+
+    Attributes
+    ----------
+    axis : str
+        The axis that moves (the others hold Fig. 8's start pose).
+    distance_fraction : float
+        Distance over the axis's stroke.
+    duration_ratio : float
+        ``tf`` over the move's shortest feasible time.
+    accel_ratio : float
+        The comparators' acceleration limit over the optimal T's ``|a|``.
+    tf : float
+        Duration [s].
+    optimal_acceleration : float
+        The optimal T's ``|a|`` [rad/s^2 or m/s^2].
+    peak_torque_pct : dict of str to float
+        Simulated peak ``|torque|`` by kind (``traditional_t``,
+        ``s_curve``, ``optimal_t``) [% of rated]; NaN where the kind
+        cannot make ``tf`` at this limit.
+    monitor_peak_torque_pct : dict of str to float
+        The same peaks as the drive's monitor would report them
+        (:func:`monitor_peak`) [% of rated].
+    """
+
+    axis: str
+    distance_fraction: float
+    duration_ratio: float
+    accel_ratio: float
+    tf: float
+    optimal_acceleration: float
+    peak_torque_pct: dict
+    monitor_peak_torque_pct: dict
+
+    @property
+    def margin_pct(self):
+        """Lowest comparator peak minus the optimal T's [points]; NaN if none compares."""
+        return _margin(self.peak_torque_pct)
+
+    @property
+    def holds(self):
+        """True if the optimal T's peak is the lowest (ties within :data:`TIE_PCT`), None if not comparable."""
+        margin = self.margin_pct
+        return None if math.isnan(margin) else bool(margin >= -TIE_PCT)
+
+    @property
+    def monitor_holds(self):
+        """:attr:`holds` for the monitor's peaks."""
+        margin = _margin(self.monitor_peak_torque_pct)
+        return None if math.isnan(margin) else bool(margin >= -TIE_PCT)
+
+
+def _margin(peaks):
+    optimal = peaks.get("optimal_t", math.nan)
+    others = [v for k, v in peaks.items() if k != "optimal_t" and math.isfinite(v)]
+    return min(others) - optimal if others and math.isfinite(optimal) else math.nan
+
+
+@dataclass(frozen=True)
+class ProtocolStudy:
+    """The cases of :func:`protocol_study`.
+
+    Attributes
+    ----------
+    cases : tuple of ProtocolCase
+    s_curve_min_accel_ratio : dict of (str, float, float) to float
+        For each ``(axis, distance_fraction, duration_ratio)``, the smallest
+        acceleration ratio at which the S curve (same jerk time) makes
+        ``tf``; ``inf`` if not even at ``amax``.  The traditional T's is 1:
+        at the optimal ``|a|`` it is the optimal T.
+    """
+
+    cases: tuple
+    s_curve_min_accel_ratio: dict
+
+    def select(self, **criteria):
+        """The cases whose attributes equal the given values.
+
+        Parameters
+        ----------
+        **criteria
+            Attribute names of :class:`ProtocolCase` and their values, e.g.
+            ``axis="waist", duration_ratio=1.1``.
+
+        Returns
+        -------
+        tuple of ProtocolCase
+        """
+        return tuple(c for c in self.cases if all(getattr(c, k) == v for k, v in criteria.items()))
+
+    @property
+    def failures(self):
+        """The cases where a comparator has a lower peak than the optimal T."""
+        return tuple(c for c in self.cases if c.holds is False)
+
+    @property
+    def compared(self):
+        """The cases where at least one comparator exists."""
+        return tuple(c for c in self.cases if c.holds is not None)
+
+    def duration_threshold(self, axis=None):
+        """Largest duration ratio of the grid at which the claim fails.
+
+        Parameters
+        ----------
+        axis : str, optional
+            Restrict to one axis; default all.
+
+        Returns
+        -------
+        float
+            The largest ``duration_ratio`` of a failing case (the claim
+            holds in every grid case above it); 0 when no case fails.
+        """
+        ratios = [c.duration_ratio for c in self.failures if axis is None or c.axis == axis]
+        return max(ratios, default=0.0)
+
+
+def _stroke_move(params, axis, fraction):
+    """Start joints (Fig. 8's start pose) and end value of a move centred on the stroke."""
+    k = AXES.index(axis)
+    stroke = params.axis(axis)
+    middle, span = 0.5 * (stroke.stroke_min + stroke.stroke_max), stroke.stroke_max - stroke.stroke_min
+    start = inverse_kinematics(params, FIG8_START_POSE)
+    start[k] = middle - 0.5 * fraction * span
+    return start, middle + 0.5 * fraction * span
+
+
+def _s_curve_min_ratio(theta0, thetaf, tf, vmax, amax, optimal):
+    """Smallest acceleration limit (over ``optimal``) at which the S curve makes ``tf``.
+
+    The S curve keeps the jerk time: ``jmax = limit / JERK_TIME_S``; its
+    shortest duration does not increase as the limit grows, so bisection
+    on the limit brackets it (relative tolerance 1e-6).
+    """
+    def fastest(limit):
+        return time_optimal_s_curve(theta0, thetaf, vmax=vmax, amax=limit, jmax=limit / JERK_TIME_S).duration
+
+    if fastest(amax) > tf:
+        return math.inf
+    low, high = optimal, amax
+    if fastest(low) <= tf:
+        return 1.0
+    while high - low > 1e-6 * high:
+        middle = 0.5 * (low + high)
+        low, high = (low, middle) if fastest(middle) <= tf else (middle, high)
+    return high / optimal
+
+
+def _accel_ratios(s_min, top):
+    """The comparator limits of one move, as ratios to the optimal ``|a|``."""
+    low = min(max(1.0, s_min), top)
+    grid = low * (top / low) ** (np.arange(ACCEL_STEPS) / (ACCEL_STEPS - 1))
+    return tuple(sorted({1.0, *(float(r) for r in grid)}))
+
+
+def _profiles(kind, start, end, tf, limits, column, accel):
+    """Four joint profiles: ``kind`` on ``column`` at limit ``accel``, the others at rest."""
+    profiles = []
+    for k in range(4):
+        if k != column:
+            profiles.append(plan(start[k], start[k], tf, vmax=limits[k].vmax, amax=limits[k].amax))
+        elif kind == "optimal_t":
+            profiles.append(plan(start[k], end[k], tf, vmax=limits[k].vmax, amax=limits[k].amax))
+        elif kind == "traditional_t":
+            profiles.append(traditional_t(start[k], end[k], tf, vmax=limits[k].vmax, amax=accel))
+        else:
+            profiles.append(s_curve(start[k], end[k], tf, vmax=limits[k].vmax, amax=accel,
+                                    jmax=accel / JERK_TIME_S))
+    return tuple(profiles)
+
+
+def _simulate_profiles(params, axis, profiles_by_label, *, substeps, inertia_setting=1.0):
+    """Peak and monitor peak of ``axis``'s torque for each label's joint profiles."""
+    moves = _simulate(params, profiles_by_label, (axis,), settle_s=SETTLE_S, substeps=substeps,
+                      inertia_setting=inertia_setting)
+    out = {}
+    for label, move in moves.items():
+        response = move.responses[axis]
+        out[label] = (response.peak_torque_pct, monitor_peak(response.time_s, response.torque_pct))
+    return out
+
+
+def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTANCE_FRACTIONS,
+                   duration_ratios=DURATION_RATIOS, substeps=_STUDY_SUBSTEPS):
+    """The torque claim over axes, distances, durations and comparator limits.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    axes : sequence of str
+        Each moves alone, centred on its stroke; the other joints hold
+        Fig. 8's start pose.
+    distance_fractions : sequence of float
+        Distances as fractions of the stroke, in ``(0, 1]``.
+    duration_ratios : sequence of float
+        ``tf`` over the move's shortest feasible time, each ``>= 1``.
+    substeps : int
+        Simulation points per controller period.
+
+    Returns
+    -------
+    ProtocolStudy
+        For every move, one case per comparator acceleration limit: 1 (the
+        traditional T is then the optimal T; the S curve usually cannot
+        make ``tf``), and :data:`ACCEL_STEPS` limits log-spaced from the
+        smallest at which both comparators make ``tf`` up to ``amax``.
+    """
+    params = load_parameters() if params is None else params
+    for name, values, low, high in (("distance_fractions", distance_fractions, 0.0, 1.0),
+                                    ("duration_ratios", duration_ratios, 1.0, math.inf)):
+        if not values or any(not (low <= float(v) <= high) or (name == "distance_fractions" and v == 0)
+                             for v in values):
+            raise ValueError(f"{name} must be non-empty values in ({low:g}, {high:g}], got {values!r}")
+    limits = axis_limits(params)
+    cases, s_min = [], {}
+    for axis in axes:
+        column = AXES.index(axis)
+        lim = limits[column]
+        for fraction in distance_fractions:
+            start, end_value = _stroke_move(params, axis, fraction)
+            end = start.copy()
+            end[column] = end_value
+            shortest = min_time(start[column], end_value, vmax=lim.vmax, amax=lim.amax)
+            for ratio in duration_ratios:
+                tf = ratio * shortest
+                optimal = abs(plan(start[column], end_value, tf, vmax=lim.vmax, amax=lim.amax).a)
+                top = lim.amax / optimal
+                smin = _s_curve_min_ratio(start[column], end_value, tf, lim.vmax, lim.amax, optimal)
+                s_min[(axis, fraction, ratio)] = smin
+                accels = _accel_ratios(smin, top)
+                labelled = {"optimal_t": _profiles("optimal_t", start, end, tf, limits, column, lim.amax)}
+                for r in accels:
+                    # at ratio 1 the traditional T is the optimal T; nudge the limit off the boundary
+                    accel = optimal * r * (1.0 + 1e-9) if r == 1.0 else min(optimal * r, lim.amax)
+                    for kind in ("traditional_t", "s_curve"):
+                        try:
+                            labelled[(kind, r)] = _profiles(kind, start, end, tf, limits, column, accel)
+                        except InfeasibleError:
+                            pass
+                peaks = _simulate_profiles(params, axis, labelled, substeps=substeps)
+                for r in accels:
+                    peak = {k: peaks.get((k, r), (math.nan, math.nan))[0] for k in ("traditional_t", "s_curve")}
+                    shown = {k: peaks.get((k, r), (math.nan, math.nan))[1] for k in ("traditional_t", "s_curve")}
+                    peak["optimal_t"], shown["optimal_t"] = peaks["optimal_t"]
+                    cases.append(ProtocolCase(
+                        axis=axis, distance_fraction=float(fraction), duration_ratio=float(ratio),
+                        accel_ratio=float(r), tf=float(tf), optimal_acceleration=float(optimal),
+                        peak_torque_pct={k: peak[k] for k in KINDS},
+                        monitor_peak_torque_pct={k: shown[k] for k in KINDS}))
+    return ProtocolStudy(cases=tuple(cases), s_curve_min_accel_ratio=s_min)
+
+
+def monitor_peak(time_s, torque_pct, *, filter_s=MONITOR_FILTER_S, poll_s=MONITOR_POLL_S):
+    """The peak a polled, filtered torque monitor would report.
+
+    Parameters
+    ----------
+    time_s : array_like, shape (n,)
+        Uniformly spaced times [s].
+    torque_pct : array_like, shape (n,)
+        Instantaneous torque [% of rated].
+    filter_s : float
+        Time constant of the display's first-order filter [s]; 0 for none.
+    poll_s : float
+        Polling period [s]; 0 to read every sample.
+
+    Returns
+    -------
+    float
+        Largest polled ``|filtered torque|``, averaged over ten evenly spaced
+        poll phases (the monitor's phase relative to the move is unknown)
+        [% of rated].
+    """
+    time_s = np.asarray(time_s, dtype=float)
+    torque = np.asarray(torque_pct, dtype=float)
+    if time_s.ndim != 1 or time_s.shape != torque.shape or time_s.size < 2:
+        raise ValueError(f"time_s and torque_pct must be 1-D of the same length >= 2, got "
+                         f"{time_s.shape} and {torque.shape}")
+    if not (math.isfinite(filter_s) and filter_s >= 0 and math.isfinite(poll_s) and poll_s >= 0):
+        raise ValueError(f"filter_s and poll_s must be finite and >= 0, got {filter_s!r}, {poll_s!r}")
+    step = float(time_s[1] - time_s[0])
+    if filter_s > 0:
+        # first-order lag, exact for an input held over each sample; the display has shown the
+        # initial (static) torque for long before the move starts
+        decay = math.exp(-step / filter_s)
+        shown = lfilter([1.0 - decay], [1.0, -decay], torque, zi=[decay * torque[0]])[0]
+    else:
+        shown = torque
+    every = max(1, round(poll_s / step)) if poll_s > 0 else 1
+    phases = np.unique(np.linspace(0, every, _PHASES, endpoint=False).astype(int))
+    return float(np.mean([np.max(np.abs(shown[p::every])) for p in phases]))
+
+
+@dataclass(frozen=True)
+class FailureCause:
+    """A failing case rerun with one suspected cause removed.
+
+    Attributes
+    ----------
+    case : ProtocolCase
+        The failing case.
+    margin_pct : dict of str to float
+        Lowest comparator peak minus the optimal T's [points], by variant:
+        ``"as simulated"``, ``"inertia setting at the pose"`` (the drive's
+        feed-forward inertia set to the move's plant inertia),
+        ``"no torque feed-forward"``, and ``"velocity-loop share"`` (the
+        peak of the torque minus its feed-forward part, which isolates
+        what the velocity loop corrects).  Positive: the ordering holds.
+    inertia_ratio : float
+        The move's plant inertia over the drive's setting.
+    """
+
+    case: ProtocolCase
+    margin_pct: dict
+    inertia_ratio: float
+
+    @property
+    def restored_by(self):
+        """The variants under which the optimal T has the lowest peak."""
+        return tuple(k for k, v in self.margin_pct.items() if k != "as simulated" and v >= -TIE_PCT)
+
+
+def _without_torque_feedforward(params, axis):
+    k = AXES.index(axis)
+    servo = dataclasses.replace(params.axes[k].servo, torque_feedforward=0.0)
+    axes = list(params.axes)
+    axes[k] = dataclasses.replace(params.axes[k], servo=servo)
+    return dataclasses.replace(params, axes=tuple(axes))
+
+
+def explain_failures(study, params=None, *, limit=None, substeps=_STUDY_SUBSTEPS):
+    """Rerun failing cases with each suspected cause removed.
+
+    Parameters
+    ----------
+    study : ProtocolStudy
+        From :func:`protocol_study` with the same ``params``.
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    limit : int, optional
+        Explain at most this many failures (the first ones); default all.
+    substeps : int
+        Simulation points per controller period.
+
+    Returns
+    -------
+    tuple of FailureCause
+    """
+    params = load_parameters() if params is None else params
+    limits = axis_limits(params)
+    failures = study.failures if limit is None else study.failures[:limit]
+    out = []
+    for case in failures:
+        column = AXES.index(case.axis)
+        start, end_value = _stroke_move(params, case.axis, case.distance_fraction)
+        end = start.copy()
+        end[column] = end_value
+        accel = case.optimal_acceleration * case.accel_ratio * (1.0 + 1e-9 if case.accel_ratio == 1.0 else 1.0)
+        accel = min(accel, limits[column].amax)
+        labelled = {"optimal_t": _profiles("optimal_t", start, end, case.tf, limits, column, accel)}
+        for kind in ("traditional_t", "s_curve"):
+            if math.isfinite(case.peak_torque_pct[kind]):
+                labelled[kind] = _profiles(kind, start, end, case.tf, limits, column, accel)
+        # the move's plant inertia (acceleration-weighted, as in the simulation) over the drive's setting
+        time = np.linspace(0.0, case.tf, 801)
+        q = np.stack([p.sample(time)[0] for p in labelled["optimal_t"]], axis=-1)
+        qdd = np.stack([p.sample(time)[2] for p in labelled["optimal_t"]], axis=-1)
+        setting = drive_tunings(params)[column].inertia_kgm2
+        pose = float(plant_inertia(reflected_inertia(params, q)[:, [column]], qdd[:, [column]])[0])
+        margins = {"as simulated": case.margin_pct}
+        variants = (("inertia setting at the pose", params, pose / setting),
+                    ("no torque feed-forward", _without_torque_feedforward(params, case.axis), 1.0))
+        for name, variant, setting_factor in variants:
+            peaks = _simulate_profiles(variant, case.axis, labelled, substeps=substeps,
+                                       inertia_setting=setting_factor)
+            margins[name] = _margin({k: v[0] for k, v in peaks.items()})
+        margins["velocity-loop share"] = _margin(_feedback_peaks(params, case.axis, labelled, substeps))
+        out.append(FailureCause(case=case, margin_pct=margins, inertia_ratio=pose / setting))
+    return tuple(out)
+
+
+def _feedback_peaks(params, axis, labelled, substeps):
+    """Peak of the torque minus its feed-forward part (through the current loop), by label."""
+    moves = _simulate(params, labelled, (axis,), settle_s=SETTLE_S, substeps=substeps)
+    tuning = drive_tunings(params)[AXES.index(axis)]
+    ratio = params.axis(axis).transmission.ratio
+    out = {}
+    for label, move in moves.items():
+        response = move.responses[axis]
+        step = float(response.time_s[1] - response.time_s[0])
+        acceleration = np.array([p.sample(np.minimum(response.time_s, p.duration))[2]
+                                 for p in move.joint_profiles])[AXES.index(axis)]
+        acceleration = np.where(response.time_s > move.joint_profiles[0].duration, 0.0, acceleration) * ratio
+        feedforward = tuning.torque_feedforward * tuning.inertia_kgm2 * acceleration
+        decay = math.exp(-step * tuning.current_bandwidth_rad_s)
+        lagged = lfilter([0.0, 1.0 - decay], [1.0, -decay], feedforward)  # the current loop's lag
+        out[label] = float(np.max(np.abs(response.motor_torque_nm - lagged))) / tuning.rated_torque_nm * 100.0
+    return out
+
+
+def protocol_table(params=None):
+    """Every protocol choice of the experiments, from the code's constants.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+
+    Returns
+    -------
+    tuple of (str, str, str)
+        ``(choice, value, source or reason)`` rows for the assumptions page.
+    """
+    params = load_parameters() if params is None else params
+    limits = axis_limits(params)
+    joints = inverse_kinematics(params, np.array(params.required_points))
+    durations = segment_durations(joints, limits, GATE_DURATION_S)
+    spare = [d / max(min_time(a, b, vmax=lim.vmax, amax=lim.amax)
+                     for a, b, lim in zip(start, end, limits, strict=True))
+             for d, start, end in zip(durations, joints[:-1], joints[1:], strict=True)]
+    via = via_velocities(joints, durations)
+    fig8 = inverse_kinematics(params, FIG8_START_POSE), inverse_kinematics(params, FIG8_END_POSE)
+    h = AXES.index("horizontal")
+    fig8_shortest = min_time(fig8[0][h], fig8[1][h], vmax=limits[h].vmax, amax=limits[h].amax)
+    fig8_a = abs(plan(fig8[0][h], fig8[1][h], FIG8_DURATION_S, vmax=limits[h].vmax, amax=limits[h].amax).a)
+    rows = [
+        ("vmax of each joint", "rated speed / transmission ratio: "
+         + ", ".join(f"{lim.name} {lim.vmax:.4g}" for lim in limits),
+         "assumed: the paper gives no joint limits; the rated speed is the drive's continuous limit"),
+        ("amax of each joint", "rated torque / (inertia setting x ratio): "
+         + ", ".join(f"{lim.name} {lim.amax:.4g}" for lim in limits),
+         "assumed: the acceleration at which rated torque drives the nominal inertia"),
+        ("S curve's jerk time", f"{JERK_TIME_S:g} s (jmax = amax / {JERK_TIME_S:g} s)",
+         "assumed: a common jerk-time setting; the paper gives none"),
+        ("traditional T", "full ramps at amax, cruise reduced to make tf",
+         "the paper's 'traditional T curve' read as the controller's T curve at its acceleration setting"),
+        ("S curve", "Ruckig with minimum_duration = tf at amax and jmax (it lowers the cruise velocity)",
+         "assumed: the controller's S curve of the same duration"),
+        ("Fig. 8's move", f"tool radius {FIG8_START_POSE[0]:g} -> {FIG8_END_POSE[0]:g} m at z = "
+         f"{FIG8_START_POSE[2]:g} m in {FIG8_DURATION_S:g} s: tf = {FIG8_DURATION_S / fig8_shortest:.2f} x "
+         f"the shortest; the comparators at amax = {limits[h].amax / fig8_a:.1f} x the optimal |a|",
+         "assumed: the paper states a distance and time, not the start point"),
+        ("gate move's durations", f"{GATE_DURATION_S:g} s in all, segments in proportion to their "
+         "shortest times: " + ", ".join(f"{d:.3f} s" for d in durations),
+         "assumed: equally demanding segments"),
+        ("spare time per gate segment", ", ".join(f"{s:.2f} x" for s in spare) + " the shortest",
+         "computed from the rule above"),
+        ("via velocities", "largest |via velocity|: " + f"{float(np.max(np.abs(via))):.3g}",
+         "mean of adjacent segment velocities where they agree in sign, else zero"),
+        ("settling time", f"{SETTLE_S:g} s simulated after each move", "assumed: covers the loops' settling"),
+        ("sampling", f"controller period {params.controller_period_s * 1e3:g} ms, {SUBSTEPS} points per "
+         f"period in the figures, {_STUDY_SUBSTEPS} in the studies", "the paper's 1 ms period"),
+        ("torque monitor", f"first-order display filter {MONITOR_FILTER_S * 1e3:g} ms, polled every "
+         f"{MONITOR_POLL_S * 1e3:g} ms", "assumed: P0-01 read over RS-485"),
+    ]
+    return tuple(rows)
