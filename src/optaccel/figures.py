@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["STYLE", "FIG1_POSES", "plot_profiles", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7",
-           "fig8", "fig9", "fig10", "fig11", "fig12"]
+           "fig8", "fig9", "fig10", "fig11", "fig12", "protocol_acceleration", "protocol_duration",
+           "protocol_map"]
 
 #: Colour and line style per profile kind; the optimal profile is red as in the paper.
 STYLE = {
@@ -388,3 +389,122 @@ def fig12(experiment=None):
         Default :func:`optaccel.experiments.gate_move` ``()``.
     """
     return _gate_torque(experiment, "vertical")
+
+
+def _protocol_style(kind):
+    return STYLE[kind] | dict(marker="o", markersize=3)
+
+
+def protocol_acceleration(study, *, distance_fraction=0.6, duration_ratio=2.0):
+    """Peak torque against the comparators' acceleration limit, per axis.
+
+    Parameters
+    ----------
+    study : optaccel.protocol.ProtocolStudy
+    distance_fraction, duration_ratio : float
+        The move of each axis shown (values of the study's grid).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    axes_names = sorted({c.axis for c in study.cases}, key=["waist", "vertical", "horizontal"].index)
+    fig, axes = plt.subplots(1, len(axes_names), figsize=(3.3 * len(axes_names), 3.4), squeeze=False,
+                             layout="constrained")
+    for ax, axis in zip(axes[0], axes_names, strict=True):
+        cases = study.select(axis=axis, distance_fraction=distance_fraction, duration_ratio=duration_ratio)
+        ratios = [c.accel_ratio for c in cases]
+        for kind in ("traditional_t", "s_curve", "optimal_t"):
+            ax.plot(ratios, [c.peak_torque_pct[kind] for c in cases], **_protocol_style(kind))
+        ax.set_xscale("log")
+        ax.set_xlabel("comparators' acceleration / optimal |a|")
+        ax.set_title(f"{axis}: {distance_fraction:g} of stroke, tf {duration_ratio:g} x shortest",
+                     fontsize="small")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].set_ylabel("peak torque [% of rated]")
+    axes[0][0].legend(loc="best", fontsize="x-small")
+    return fig
+
+
+def protocol_duration(study, *, distance_fraction=0.25, accel="smallest"):
+    """Peak torque against tf over the shortest time, threshold marked.
+
+    Parameters
+    ----------
+    study : optaccel.protocol.ProtocolStudy
+    distance_fraction : float
+        The distance shown (a value of the study's grid).
+    accel : {"smallest", "amax"}
+        The comparators at the smallest acceleration at which both make
+        ``tf``, or at ``amax`` (the paper's protocol).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if accel not in ("smallest", "amax"):
+        raise ValueError(f"accel must be 'smallest' or 'amax', got {accel!r}")
+    axes_names = sorted({c.axis for c in study.cases}, key=["waist", "vertical", "horizontal"].index)
+    fig, axes = plt.subplots(1, len(axes_names), figsize=(3.3 * len(axes_names), 3.4), squeeze=False,
+                             layout="constrained")
+    for ax, axis in zip(axes[0], axes_names, strict=True):
+        ratios = sorted({c.duration_ratio for c in study.select(axis=axis, distance_fraction=distance_fraction)})
+        chosen = []
+        for ratio in ratios:
+            cases = study.select(axis=axis, distance_fraction=distance_fraction, duration_ratio=ratio)
+            both = [c for c in cases if all(np.isfinite(list(c.peak_torque_pct.values())))]
+            chosen.append((both[0] if accel == "smallest" else both[-1]) if both else cases[-1])
+        for kind in ("traditional_t", "s_curve", "optimal_t"):
+            ax.plot(ratios, [c.peak_torque_pct[kind] for c in chosen], **_protocol_style(kind))
+        threshold = study.duration_threshold(axis)
+        if threshold > 0:
+            ax.axvline(threshold, color="0.4", linestyle=":", linewidth=1.0)
+            ax.annotate(f"fails up to {threshold:g} x", (threshold, 0.95), xycoords=("data", "axes fraction"),
+                        fontsize="x-small", ha="left", va="top", xytext=(3, 0), textcoords="offset points")
+        ax.set_xscale("log")
+        ax.set_xlabel("tf / shortest feasible time")
+        ax.set_title(f"{axis}: {distance_fraction:g} of stroke", fontsize="small")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].set_ylabel("peak torque [% of rated]")
+    axes[0][0].legend(loc="best", fontsize="x-small")
+    return fig
+
+
+def protocol_map(study):
+    """Where the claim holds: share of comparator limits per axis, distance, duration.
+
+    Parameters
+    ----------
+    study : optaccel.protocol.ProtocolStudy
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    axes_names = sorted({c.axis for c in study.cases}, key=["waist", "vertical", "horizontal"].index)
+    fractions = sorted({c.distance_fraction for c in study.cases})
+    ratios = sorted({c.duration_ratio for c in study.cases})
+    fig, axes = plt.subplots(1, len(axes_names), figsize=(3.3 * len(axes_names), 2.8), squeeze=False,
+                             layout="constrained")
+    for ax, axis in zip(axes[0], axes_names, strict=True):
+        share = np.full((len(fractions), len(ratios)), np.nan)
+        for i, fraction in enumerate(fractions):
+            for j, ratio in enumerate(ratios):
+                compared = [c for c in study.select(axis=axis, distance_fraction=fraction, duration_ratio=ratio)
+                            if c.holds is not None]
+                if compared:
+                    share[i, j] = np.mean([c.holds for c in compared])
+        image = ax.imshow(share, vmin=0.0, vmax=1.0, cmap="RdYlGn", aspect="auto", origin="lower")
+        ax.set_xticks(range(len(ratios)), [f"{r:g}" for r in ratios], rotation=90, fontsize="x-small")
+        ax.set_yticks(range(len(fractions)), [f"{f:g}" for f in fractions], fontsize="x-small")
+        ax.set_xlabel("tf / shortest")
+        ax.set_title(axis, fontsize="small")
+    axes[0][0].set_ylabel("distance / stroke")
+    fig.colorbar(image, ax=axes[0].tolist(), label="share of comparator limits where it holds")
+    return fig

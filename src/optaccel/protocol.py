@@ -59,6 +59,7 @@ from optaccel.experiments import (
     via_velocities,
 )
 from optaccel.kinematics import inverse_kinematics
+from optaccel.optimality import lp_min_peak_acceleration
 from optaccel.parameters import AXES, load_parameters
 from optaccel.planner import InfeasibleError, min_time, plan
 from optaccel.servo import drive_tunings, plant_inertia
@@ -77,6 +78,12 @@ __all__ = [
     "monitor_peak",
     "explain_failures",
     "protocol_table",
+    "TheoremRow",
+    "theorem_check",
+    "describe_thresholds",
+    "describe_causes",
+    "describe_monitor",
+    "summary",
 ]
 
 #: The axes that move in the paper's experiments (the gripper only turns the tool).
@@ -129,6 +136,9 @@ class ProtocolCase:
     monitor_peak_torque_pct : dict of str to float
         The same peaks as the drive's monitor would report them
         (:func:`monitor_peak`) [% of rated].
+    at_amax : bool
+        True when the comparators run at the axis's ``amax``: the paper's
+        protocol.
     """
 
     axis: str
@@ -139,6 +149,7 @@ class ProtocolCase:
     optimal_acceleration: float
     peak_torque_pct: dict
     monitor_peak_torque_pct: dict
+    at_amax: bool
 
     @property
     def margin_pct(self):
@@ -206,13 +217,15 @@ class ProtocolStudy:
         """The cases where at least one comparator exists."""
         return tuple(c for c in self.cases if c.holds is not None)
 
-    def duration_threshold(self, axis=None):
+    def duration_threshold(self, axis=None, *, at_amax=False):
         """Largest duration ratio of the grid at which the claim fails.
 
         Parameters
         ----------
         axis : str, optional
             Restrict to one axis; default all.
+        at_amax : bool
+            Only the cases of the paper's protocol (comparators at ``amax``).
 
         Returns
         -------
@@ -220,7 +233,8 @@ class ProtocolStudy:
             The largest ``duration_ratio`` of a failing case (the claim
             holds in every grid case above it); 0 when no case fails.
         """
-        ratios = [c.duration_ratio for c in self.failures if axis is None or c.axis == axis]
+        ratios = [c.duration_ratio for c in self.failures
+                  if (axis is None or c.axis == axis) and (c.at_amax or not at_amax)]
         return max(ratios, default=0.0)
 
 
@@ -356,7 +370,7 @@ def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTAN
                         axis=axis, distance_fraction=float(fraction), duration_ratio=float(ratio),
                         accel_ratio=float(r), tf=float(tf), optimal_acceleration=float(optimal),
                         peak_torque_pct={k: peak[k] for k in KINDS},
-                        monitor_peak_torque_pct={k: shown[k] for k in KINDS}))
+                        monitor_peak_torque_pct={k: shown[k] for k in KINDS}, at_amax=r == accels[-1]))
     return ProtocolStudy(cases=tuple(cases), s_curve_min_accel_ratio=s_min)
 
 
@@ -564,3 +578,198 @@ def protocol_table(params=None):
          f"{MONITOR_POLL_S * 1e3:g} ms", "assumed: P0-01 read over RS-485"),
     ]
     return tuple(rows)
+
+
+@dataclass(frozen=True)
+class TheoremRow:
+    """The planner's peak acceleration beside the LP's lowest, for one move.
+
+    Attributes
+    ----------
+    axis : str
+    distance_fraction, duration_ratio : float
+        The move, as in :class:`ProtocolCase`.
+    plan_acceleration : float
+        ``|a|`` of :func:`optaccel.plan`.
+    lp_acceleration : float
+        Lowest peak ``|acceleration|`` of any piecewise-constant profile of
+        the same duration (:func:`optaccel.optimality.lp_min_peak_acceleration`).
+    """
+
+    axis: str
+    distance_fraction: float
+    duration_ratio: float
+    plan_acceleration: float
+    lp_acceleration: float
+
+
+def theorem_check(params=None, *, axes=PROTOCOL_AXES, distance_fraction=0.25, duration_ratios=(1.05, 2.0, 4.0),
+                  intervals=200):
+    """The pure-inertia theorem on the study's moves: no profile beats the planner.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    axes : sequence of str
+        Axes moved, as in :func:`protocol_study`.
+    distance_fraction : float
+        Distance over the stroke.
+    duration_ratios : sequence of float
+        ``tf`` over the shortest time.
+    intervals : int
+        The LP's number of constant-acceleration intervals.
+
+    Returns
+    -------
+    tuple of TheoremRow
+    """
+    params = load_parameters() if params is None else params
+    limits = axis_limits(params)
+    rows = []
+    for axis in axes:
+        lim = limits[AXES.index(axis)]
+        start, end_value = _stroke_move(params, axis, distance_fraction)
+        begin = start[AXES.index(axis)]
+        shortest = min_time(begin, end_value, vmax=lim.vmax, amax=lim.amax)
+        for ratio in duration_ratios:
+            tf = ratio * shortest
+            rows.append(TheoremRow(axis=axis, distance_fraction=float(distance_fraction),
+                                   duration_ratio=float(ratio),
+                                   plan_acceleration=abs(plan(begin, end_value, tf, vmax=lim.vmax,
+                                                              amax=lim.amax).a),
+                                   lp_acceleration=lp_min_peak_acceleration(begin, end_value, tf, vmax=lim.vmax,
+                                                                            intervals=intervals)))
+    return tuple(rows)
+
+
+def _cases_by_axis(study):
+    return {axis: [c for c in study.compared if c.axis == axis]
+            for axis in dict.fromkeys(c.axis for c in study.cases)}
+
+
+def describe_thresholds(study):
+    """Sentences on where the claim fails, computed from the study.
+
+    Parameters
+    ----------
+    study : ProtocolStudy
+
+    Returns
+    -------
+    str
+    """
+    lines = []
+    ratios = sorted({c.duration_ratio for c in study.cases})
+    for axis, cases in _cases_by_axis(study).items():
+        failing = [c for c in cases if c.holds is False]
+        if not failing:
+            lines.append(f"{axis}: the optimal T has the lowest peak in all {len(cases)} compared cases.")
+            continue
+        threshold = study.duration_threshold(axis)
+        above = [r for r in ratios if r > threshold]
+        paper = [c for c in failing if c.at_amax]
+        text = (f"{axis}: fails in {len(failing)} of {len(cases)} cases, at duration ratios up to "
+                f"{threshold:g}")
+        text += (f"; holds in every case from {above[0]:g} x the shortest time on (grid points only)"
+                 if above else "; fails up to the longest duration of the grid")
+        text += (f"; with the comparators at amax (the paper's protocol) it fails in {len(paper)} cases, "
+                 f"up to {study.duration_threshold(axis, at_amax=True):g} x." if paper else
+                 "; with the comparators at amax (the paper's protocol) it holds in every case.")
+        lines.append(text)
+    return "\n".join(lines)
+
+
+def describe_causes(causes):
+    """A table of which change restores the ordering in the failing cases.
+
+    Parameters
+    ----------
+    causes : sequence of FailureCause
+        From :func:`explain_failures`.
+
+    Returns
+    -------
+    str
+        One line per failing case (margins in points of rated torque) and
+        a count per change.
+    """
+    if not causes:
+        return "No case fails: nothing to explain."
+    names = list(causes[0].margin_pct)
+    header = f"{'axis':11s}{'dist':>6s}{'tf/t_min':>9s}{'limit/|a|':>10s}" + "".join(f"{n[:22]:>24s}" for n in names)
+    lines = [header]
+    for cause in causes:
+        case = cause.case
+        lines.append(f"{case.axis:11s}{case.distance_fraction:6.2f}{case.duration_ratio:9.2f}{case.accel_ratio:10.2f}"
+                     + "".join(f"{cause.margin_pct[n]:24.2f}" for n in names))
+    for name in names[1:]:
+        restored = sum(name in cause.restored_by for cause in causes)
+        lines.append(f"{name}: restores the ordering in {restored} of {len(causes)} failing cases")
+    ratios = [cause.inertia_ratio for cause in causes]
+    lines.append(f"the moves' plant inertia over the drive's setting: {min(ratios):.2f} to {max(ratios):.2f}")
+    return "\n".join(lines)
+
+
+def describe_monitor(study):
+    """How the monitor's peaks compare with the instantaneous ones.
+
+    Parameters
+    ----------
+    study : ProtocolStudy
+
+    Returns
+    -------
+    str
+    """
+    compared = [c for c in study.compared if c.monitor_holds is not None]
+    agree = sum(c.holds == c.monitor_holds for c in compared)
+    hides = sum(c.holds is False and c.monitor_holds for c in compared)
+    invents = sum(c.holds and c.monitor_holds is False for c in compared)
+    ratio = [c.monitor_peak_torque_pct[k] / c.peak_torque_pct[k] for c in compared for k in KINDS
+             if math.isfinite(c.peak_torque_pct[k]) and c.peak_torque_pct[k] > 0]
+    return (f"monitor peak / instantaneous peak: {min(ratio):.2f} to {max(ratio):.2f} over all profiles and cases\n"
+            f"the ordering agrees in {agree} of {len(compared)} cases; the monitor shows the optimal T lowest "
+            f"where it is not in {hides}, and not lowest where it is in {invents}")
+
+
+def summary(study, causes=()):
+    """The chapter's conclusions, as sentences computed from the study.
+
+    Parameters
+    ----------
+    study : ProtocolStudy
+    causes : sequence of FailureCause, optional
+        From :func:`explain_failures`, for the sentence on the causes.
+
+    Returns
+    -------
+    str
+    """
+    compared = study.compared
+    groups = {}
+    for case in compared:
+        groups.setdefault((case.axis, case.distance_fraction, case.duration_ratio), []).append(case)
+    paper = [c for c in compared if c.at_amax]
+    lowest = [min(both, key=lambda c: c.accel_ratio) for cases in groups.values()
+              if (both := [c for c in cases if all(math.isfinite(v) for v in c.peak_torque_pct.values())])]
+    gaps = [c.margin_pct for c in paper]
+    growing = sum(all(b.margin_pct >= a.margin_pct - 1e-6 for a, b in zip(cases, cases[1:], strict=False))
+                  for cases in groups.values())
+    lines = [
+        f"At the paper's protocol (comparators at amax) the optimal T has the lowest peak in "
+        f"{sum(bool(c.holds) for c in paper)} of {len(paper)} moves, by {min(gaps):.1f} to {max(gaps):.1f} points "
+        f"of rated torque.",
+        f"With the comparators at the smallest limit at which both make tf, it has the lowest peak in "
+        f"{sum(bool(c.holds) for c in lowest)} of {len(lowest)} moves, by "
+        f"{min(c.margin_pct for c in lowest):.1f} to {max(c.margin_pct for c in lowest):.1f} points.",
+        f"Over all {len(compared)} compared cases it has the lowest peak in "
+        f"{len(compared) - len(study.failures)}; in {growing} of {len(groups)} moves the margin does not "
+        f"shrink as the comparators' limit grows.",
+    ]
+    if causes:
+        restored = {name: sum(name in c.restored_by for c in causes) for name in causes[0].margin_pct
+                    if name != "as simulated"}
+        best = max(restored, key=restored.get)
+        lines.append(f"Of the {len(causes)} failing cases, '{best}' restores the ordering in {restored[best]}.")
+    return "\n".join(lines)
