@@ -3,6 +3,10 @@
 
 import sys
 
-from optaccel.cli import main
+try:
+    from optaccel.cli import main
+except KeyboardInterrupt:  # Ctrl-C while the libraries load: no traceback either
+    sys.stderr.write("optaccel: interrupted\n")
+    sys.exit(130)
 
 sys.exit(main())
