@@ -22,7 +22,7 @@ def payload_only():
     paths += [f"bodies.{name}" for name in ("vertical_carriage_mass", "horizontal_carriage_mass",
                                             "turntable_inertia", "wrist_mass", "gripper_mass",
                                             "gripper_inertia")]
-    return load_parameters(scale={path: 1e-12 for path in paths})
+    return load_parameters(scale={path: 1e-12 for path in paths}, plausible=False)  # idealised: not plausible
 
 
 def potential_energy(params, q):

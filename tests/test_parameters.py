@@ -9,7 +9,14 @@ import numpy as np
 import pytest
 
 from optaccel import dynamics
-from optaccel.parameters import AXES, assumed_parameters, load_parameters
+from optaccel.parameters import (
+    AXES,
+    RATED_POWER_RTOL,
+    assumed_parameters,
+    load_parameters,
+    parameter_entries,
+    plausible_range,
+)
 
 RPM = 2.0 * math.pi / 60.0
 
@@ -184,3 +191,199 @@ def test_not_toml(tmp_path):
     path.write_text("[geometry\nla = ", encoding="utf-8")
     with pytest.raises(ValueError, match="not valid TOML"):
         load_parameters(path)
+
+
+# -- encodings and the scale argument -------------------------------------------------------------
+
+def test_utf8_with_byte_order_mark_loads(tmp_path, text, params):
+    """Check that a UTF-8 file with a BOM (as some Windows editors save) loads to the same values."""
+    path = tmp_path / "bom.toml"
+    path.write_bytes(b"\xef\xbb\xbf" + text.encode("utf-8"))
+    loaded = load_parameters(path)
+    assert loaded.axes == params.axes and loaded.bodies == params.bodies and loaded.geometry == params.geometry
+
+
+def test_not_utf8_names_the_file(tmp_path, text):
+    """Check that a Latin-1 file (a non-ASCII byte that is not UTF-8) is a one-line ValueError naming it."""
+    path = tmp_path / "latin1.toml"
+    path.write_bytes(text.replace("standard gravity", "standard gravity, 9.80665 m/s²").encode("latin-1"))
+    with pytest.raises(ValueError, match=r"not UTF-8 text") as info:
+        load_parameters(path)
+    assert str(path) in str(info.value) and "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize("scale, message", [
+    ({"axes.waist.motor": 2.0}, r"axes\.waist\.motor: cannot scale"),
+    ({"workspace.required_points": 2.0}, r"workspace\.required_points: cannot scale"),
+    ({"axes.waist": 2.0}, r"axes\.waist: cannot scale"),
+    ({"geometry.la.value": 2.0}, r"geometry\.la\.value: cannot scale"),
+    ({"bodies.payload_mass": "2"}, r"scale\['bodies\.payload_mass'\] must be a finite real number"),
+    ({"bodies.payload_mass": True}, r"must be a finite real number"),
+    ({"bodies.payload_mass": math.nan}, r"must be a finite real number"),
+    ({"bodies.payload_mass": 1j}, r"must be a finite real number"),
+    ([("bodies.payload_mass", 2.0)], r"scale must be a mapping"),
+])
+def test_scale_keys_must_be_numeric_entries(scale, message):
+    """Check that a scale key that is not a numeric entry, or a factor that is not a real number, raises."""
+    with pytest.raises(ValueError, match=message):
+        load_parameters(scale=scale)
+
+
+def test_scale_accepts_numpy_factors(params):
+    """Check that a numpy real scalar is a factor like a float."""
+    scaled = load_parameters(scale={"bodies.payload_mass": np.float32(1.5)})
+    assert scaled.bodies.payload_mass_kg == pytest.approx(1.5 * params.bodies.payload_mass_kg, rel=1e-7)
+
+
+# -- plausible ranges -----------------------------------------------------------------------------
+
+def numeric_paths(params):
+    return [path for path, _ in params.sources if path not in ("workspace.required_points",)
+            and not path.endswith(".motor")]
+
+
+def test_every_numeric_entry_has_a_plausible_range_around_its_value(params):
+    """Check that plausible_range covers every numeric entry and holds the packaged value inside."""
+    paths = numeric_paths(params)
+    assert len(paths) == 106  # 6 geometry, 8 + 4 x 4 bodies, 18 or 19 per axis, 2 controller
+    entries = {path: (value, unit) for path, value, unit, _ in parameter_entries()}
+    for path in paths:
+        low, high, unit = plausible_range(path)
+        value, file_unit = entries[path]
+        assert low < high and unit, path
+        assert low <= value * FACTORS[file_unit] <= high, (path, value, file_unit, low, high)
+    with pytest.raises(ValueError, match="path must be the dotted path of a numeric entry"):
+        plausible_range("axes.waist.motor")
+
+
+@pytest.mark.parametrize("side", ["above", "below"])
+def test_every_entry_outside_its_range_is_rejected_naming_it(params, side):
+    """Check, for each numeric entry, that a value 10x beyond its plausible range raises naming it and the range."""
+    entries = {path: value for path, value, unit, _ in parameter_entries() if path in numeric_paths(params)}
+    units = {path: unit for path, _, unit, _ in parameter_entries()}
+    tested = 0
+    for path, value in entries.items():
+        low, high, _ = plausible_range(path)
+        si = value * FACTORS[units[path]]
+        # a positive factor keeps the sign: push a positive value past high or (low > 0) below low,
+        # a negative one past its negative low
+        if side == "above" and si > 0.0:
+            factor = 10.0 * high / si
+        elif side == "below" and si > 0.0 and low > 0.0:
+            factor = low / si / 10.0
+        elif side == "below" and si < 0.0:
+            factor = 10.0 * low / si
+        else:
+            continue
+        with pytest.raises(ValueError, match=re.escape(path) + ": ") as info:
+            load_parameters(scale={path: factor})
+        message = str(info.value)
+        if "must be in" not in message:  # the fractions' own rule [0, 1] fires first
+            assert "outside the plausible range [" in message, message
+        tested += 1
+    assert tested == (103 if side == "above" else 71), tested  # the entries with a bound on that side
+
+
+FACTORS = {"m": 1.0, "mm": 1e-3, "kg": 1.0, "kg*m^2": 1.0, "kg*cm^2": 1e-4, "N*m": 1.0, "W": 1.0,
+           "kW": 1e3, "r/min": RPM, "A": 1.0, "s": 1.0, "ms": 1e-3, "Hz": 1.0, "1/s": 1.0,
+           "N*m*s/rad": 1.0, "1": 1.0, "deg": math.pi / 180, "m/s^2": 1.0}
+
+
+@pytest.mark.parametrize("old, new, message", [
+    # the issue's absurd files
+    ('period = { value = 1, unit = "ms"', 'period = { value = 1e6, unit = "ms"',
+     r"controller\.period: 1e\+06 ms is outside the plausible range \[0\.05, 50\] ms"),
+    ('current_bandwidth = { value = 1000, unit = "Hz", source = "assumed: typical current-loop bandwidth of a '
+     'drive of this class" }\nvelocity_feedforward = { value = 1.0, unit = "1", source = "assumed: 100 %, as '
+     'drives are set for contouring" }\ntorque_feedforward = { value = 1.0, unit = "1", source = "assumed: 100 %, '
+     'as drives are set for contouring" }\n\n[axes.vertical]',
+     'current_bandwidth = { value = 1e-9, unit = "Hz", source = "assumed: x" }\nvelocity_feedforward = '
+     '{ value = 1.0, unit = "1", source = "assumed: 100 %, as drives are set for contouring" }\n'
+     'torque_feedforward = { value = 1.0, unit = "1", source = "assumed: 100 %, as drives are set for '
+     'contouring" }\n\n[axes.vertical]',
+     r"axes\.waist\.current_bandwidth: 1e-09 Hz is outside the plausible range \[50, 20000\] Hz"),
+    ('gravity = { value = 9.80665,', 'gravity = { value = 1e6,',
+     r"controller\.gravity: 1e\+06 m/s\^2 is outside the plausible range \[9\.7, 9\.9\] m/s\^2"),
+    ('rated_power = { value = 3.7, unit = "kW"', 'rated_power = { value = 0.001, unit = "kW"',
+     r"axes\.waist\.rated_power: 0\.001 kW is outside the plausible range \[0\.01, 200\] kW"),
+    ('rated_power = { value = 3.7, unit = "kW"', 'rated_power = { value = 0.5, unit = "kW"',
+     r"axes\.waist\.rated_power: 500 W differs from rated_torque x rated_speed = 3769\.91 W by more than 10%"),
+    # physics ties at the edge: 11 % off is refused (9 % is accepted, below)
+    ('rated_power = { value = 2.0, unit = "kW"', 'rated_power = { value = 1.79, unit = "kW"',
+     r"axes\.vertical\.rated_power: 1790 W differs from .* 2015\.86 W by more than 10%"),
+    ('period = { value = 1, unit = "ms"', 'period = { value = 5, unit = "ms"',
+     r"axes\.waist\.position_gain: position_gain x controller\.period = 40 1/s x 5 ms = 0\.2 exceeds 0\.1"),
+    ('current_bandwidth = { value = 1000, unit = "Hz", source = "assumed: typical current-loop bandwidth of a '
+     'drive of this class" }\nvelocity_feedforward = { value = 1.0, unit = "1", source = "assumed: 100 %, as '
+     'drives are set for contouring" }\ntorque_feedforward = { value = 1.0, unit = "1", source = "assumed: 100 %, '
+     'as drives are set for contouring" }\n\n[axes.vertical]',
+     'current_bandwidth = { value = 100, unit = "Hz", source = "assumed: x" }\nvelocity_feedforward = '
+     '{ value = 1.0, unit = "1", source = "assumed: 100 %, as drives are set for contouring" }\n'
+     'torque_feedforward = { value = 1.0, unit = "1", source = "assumed: 100 %, as drives are set for '
+     'contouring" }\n\n[axes.vertical]',
+     r"axes\.waist\.current_bandwidth: 2 pi x current_bandwidth x velocity_integral_time = 6\.28 is below 10"),
+    ('viscous_friction = { value = 2.0e-3,', 'viscous_friction = { value = 0.09,',
+     r"axes\.waist\.viscous_friction: friction at the rated speed, .* = 19\.3496 N\*m, is not below the rated "
+     r"torque 18 N\*m"),
+])
+def test_implausible_files_are_rejected(tmp_path, text, old, new, message):
+    """Check the issue's absurd files and the physics ties: one line naming the field, value and bound."""
+    path = write_variant(tmp_path, text, old, new)
+    with pytest.raises(ValueError, match=message) as info:
+        load_parameters(path)
+    assert "\n" not in str(info.value) and str(path) in str(info.value), str(info.value)
+
+
+def test_physics_ties_just_inside_their_tolerance_load(tmp_path, text):
+    """Check that a rated power 9 % below torque x speed and position_gain x period = 0.1 load."""
+    variant = text.replace('rated_power = { value = 2.0, unit = "kW"', 'rated_power = { value = 1.84, unit = "kW"')
+    variant = variant.replace('period = { value = 1, unit = "ms"', 'period = { value = 2.5, unit = "ms"')
+    path = tmp_path / "edge.toml"
+    path.write_text(variant, encoding="utf-8")
+    params = load_parameters(path)
+    assert params.controller_period_s == pytest.approx(2.5e-3, rel=1e-15)
+
+
+def test_table_1_ratings_agree_with_power_within_tolerance(params):
+    """Check the tolerance's stated reason: Table 1's power is within 4.6 % of torque x speed."""
+    for axis in params.axes:
+        m = axis.motor
+        deviation = abs(m.rated_power_w / (m.rated_torque_nm * m.rated_speed_rad_s) - 1.0)
+        assert deviation < 0.046 < RATED_POWER_RTOL, (axis.name, deviation)
+
+
+# the +-50 % variants of the sensitivity study the loader rejected before the plausible ranges:
+# geometry that cannot close the triangle or reach a gate point, and fractions above 1
+REJECTED_VARIANTS = {
+    "geometry.la x 0.5", "geometry.lc x 0.5",
+    "axes.vertical.stroke_max x 0.5", "axes.vertical.stroke_max x 1.5",
+    "axes.horizontal.stroke_max x 0.5", "axes.horizontal.stroke_max x 1.5",
+} | {f"axes.{axis}.{name} x 1.5" for axis in AXES
+     for name in ("efficiency", "velocity_feedforward", "torque_feedforward")}
+
+
+def test_sensitivity_variants_the_ranges_reject(params):
+    """Check that the ranges reject no +-50 % variant of the study beyond the 18 rejected before them."""
+    linked = {"geometry.la": ("geometry.la", "geometry.lb"), "geometry.lc": ("geometry.lc", "geometry.ld")}
+    rejected = set()
+    paths = [p for p in assumed_parameters() if p not in ("geometry.lb", "geometry.ld")]
+    for path in paths:
+        for factor in (0.5, 1.5):
+            try:
+                load_parameters(scale={p: factor for p in linked.get(path, (path,))})
+            except ValueError:
+                rejected.add(f"{path} x {factor:g}")
+    assert len(paths) * 2 == 174
+    assert rejected == REJECTED_VARIANTS, sorted(rejected ^ REJECTED_VARIANTS)
+
+
+def test_plausible_false_allows_idealised_models_only():
+    """Check that plausible=False takes negligible masses but keeps the sign and structure rules."""
+    with pytest.raises(ValueError, match=r"bodies\.big_arm\.mass: 4\.5e-11 kg is outside the plausible range"):
+        load_parameters(scale={"bodies.big_arm.mass": 1e-12})
+    light = load_parameters(scale={"bodies.big_arm.mass": 1e-12}, plausible=False)
+    assert light.bodies.big_arm.mass_kg == pytest.approx(45e-12, rel=1e-12)
+    with pytest.raises(ValueError, match=r"bodies\.big_arm\.mass: must be > 0"):
+        load_parameters(scale={"bodies.big_arm.mass": -1.0}, plausible=False)
+    with pytest.raises(ValueError, match="plausible must be True or False"):
+        load_parameters(plausible="no")

@@ -22,6 +22,7 @@ in :mod:`optaccel.kinematics` and :mod:`optaccel.dynamics`.
 
 from __future__ import annotations
 
+import functools
 import math
 import tomllib
 from dataclasses import dataclass
@@ -44,7 +45,11 @@ __all__ = [
     "load_parameters",
     "assumed_parameters",
     "parameter_entries",
+    "plausible_range",
     "MIN_ELBOW_ANGLE_RAD",
+    "RATED_POWER_RTOL",
+    "MAX_POSITION_GAIN_PERIODS",
+    "MIN_CURRENT_TO_VELOCITY_RATIO",
 ]
 
 #: Axis order of every joint, motor and torque array (waist, vertical, horizontal, gripper).
@@ -78,35 +83,70 @@ _UNITS = {
     "m/s^2": ("acceleration", 1.0),
 }
 
-# value kinds: "positive" (> 0), "signed", "nonnegative", "fraction" ([0, 1]), "efficiency" ((0, 1])
-_GEOMETRY = {"la": ("length", "positive"), "lb": ("length", "positive"),
-             "lc": ("length", "positive"), "ld": ("length", "positive"),
-             "frame_height": ("length", "signed"), "tool_length": ("length", "nonnegative")}
-_LINK = {"mass": ("mass", "positive"), "com_distance": ("length", "nonnegative"),
-         "inertia": ("inertia", "positive"), "axial_inertia": ("inertia", "nonnegative")}
+# Each numeric entry: (dimension, kind, plausible low, plausible high), the bounds in SI and
+# inclusive.  The kind is the sign rule ("positive" > 0, "signed", "nonnegative" >= 0, "fraction"
+# in [0, 1], "efficiency" in (0, 1]); the plausible range is what a robot arm of any size from a
+# desktop arm to a 2 t palletizer, its servo motors and drives can have -- wide enough that every
+# +-50 % variant of the packaged file's assumptions that is physically meaningful still loads (the
+# sensitivity study), narrow enough to catch a wrong unit or a slip of a few orders of magnitude.
+# The ranges live here, not in the data file, because they guard the model, not one robot: a
+# file cannot widen the checks that are meant to catch its own mistakes.
+_RPM = 2.0 * math.pi / 60.0
+_LENGTH = ("length", "positive", 0.02, 5.0)
+_GEOMETRY = {"la": _LENGTH, "lb": _LENGTH, "lc": _LENGTH, "ld": _LENGTH,
+             "frame_height": ("length", "signed", -5.0, 5.0),
+             "tool_length": ("length", "nonnegative", 0.0, 3.0)}
+_LINK = {"mass": ("mass", "positive", 0.1, 1000.0),
+         "com_distance": ("length", "nonnegative", 0.0, 5.0),
+         "inertia": ("inertia", "positive", 1e-6, 1000.0),
+         "axial_inertia": ("inertia", "nonnegative", 0.0, 100.0)}
 _LINKS = ("big_arm", "link_bc", "link_ce", "forearm")
-_BODIES = {"vertical_carriage_mass": ("mass", "positive"),
-           "horizontal_carriage_mass": ("mass", "positive"),
-           "turntable_inertia": ("inertia", "positive"),
-           "wrist_mass": ("mass", "positive"),
-           "gripper_mass": ("mass", "positive"), "gripper_inertia": ("inertia", "positive"),
-           "payload_mass": ("mass", "positive"), "payload_inertia": ("inertia", "positive")}
-_AXIS = {"rated_power": ("power", "positive"), "rated_speed": ("angular speed", "positive"),
-         "rated_torque": ("torque", "positive"), "rated_current": ("current", "positive"),
-         "rotor_inertia": ("inertia", "positive"),
-         "transmission_inertia": ("inertia", "nonnegative"),
-         "reducer_ratio": ("ratio", "positive"), "efficiency": ("ratio", "efficiency"),
-         "viscous_friction": ("damping", "nonnegative"), "coulomb_friction": ("torque", "nonnegative"),
-         "position_gain": ("rate", "positive"), "velocity_gain": ("damping", "positive"),
-         "velocity_integral_time": ("time", "positive"),
-         "current_bandwidth": ("frequency", "positive"),
-         "velocity_feedforward": ("ratio", "fraction"), "torque_feedforward": ("ratio", "fraction")}
-_ROTARY_AXIS = _AXIS | {"stroke_min": ("angle", "signed"), "stroke_max": ("angle", "signed")}
-_LINEAR_AXIS = _AXIS | {"screw_lead": ("length", "positive"),
-                        "stroke_min": ("length", "signed"), "stroke_max": ("length", "signed")}
+_BODIES = {"vertical_carriage_mass": ("mass", "positive", 0.5, 1000.0),
+           "horizontal_carriage_mass": ("mass", "positive", 0.5, 1000.0),
+           "turntable_inertia": ("inertia", "positive", 0.01, 5000.0),
+           "wrist_mass": ("mass", "positive", 0.1, 500.0),
+           "gripper_mass": ("mass", "positive", 0.1, 1000.0),
+           "gripper_inertia": ("inertia", "positive", 1e-5, 500.0),
+           "payload_mass": ("mass", "positive", 1e-3, 3000.0),
+           "payload_inertia": ("inertia", "positive", 1e-6, 5000.0)}
+_AXIS = {"rated_power": ("power", "positive", 10.0, 2e5),
+         "rated_speed": ("angular speed", "positive", 100.0 * _RPM, 10000.0 * _RPM),
+         "rated_torque": ("torque", "positive", 0.01, 5000.0),
+         "rated_current": ("current", "positive", 0.05, 1000.0),
+         "rotor_inertia": ("inertia", "positive", 1e-7, 10.0),
+         "transmission_inertia": ("inertia", "nonnegative", 0.0, 10.0),
+         "reducer_ratio": ("ratio", "positive", 0.1, 1000.0),
+         "efficiency": ("ratio", "efficiency", 0.2, 1.0),
+         "viscous_friction": ("damping", "nonnegative", 0.0, 10.0),
+         "coulomb_friction": ("torque", "nonnegative", 0.0, 1000.0),
+         "position_gain": ("rate", "positive", 1.0, 1000.0),
+         "velocity_gain": ("damping", "positive", 1e-5, 1e4),
+         "velocity_integral_time": ("time", "positive", 1e-4, 1.0),
+         "current_bandwidth": ("frequency", "positive", 50.0, 2e4),
+         "velocity_feedforward": ("ratio", "fraction", 0.0, 1.0),
+         "torque_feedforward": ("ratio", "fraction", 0.0, 1.0)}
+_ROTARY_AXIS = _AXIS | {"stroke_min": ("angle", "signed", -4.0 * math.pi, 4.0 * math.pi),
+                        "stroke_max": ("angle", "signed", -4.0 * math.pi, 4.0 * math.pi)}
+_LINEAR_AXIS = _AXIS | {"screw_lead": ("length", "positive", 1e-3, 0.1),
+                        "stroke_min": ("length", "signed", -5.0, 5.0),
+                        "stroke_max": ("length", "signed", -5.0, 5.0)}
 _AXIS_SCHEMA = {"waist": _ROTARY_AXIS, "vertical": _LINEAR_AXIS, "horizontal": _LINEAR_AXIS,
                 "gripper": _ROTARY_AXIS}
-_CONTROLLER = {"period": ("time", "positive"), "gravity": ("acceleration", "positive")}
+# gravity: 9.78 m/s^2 at the equator to 9.83 at the poles at sea level, a little less on mountains
+_CONTROLLER = {"period": ("time", "positive", 5e-5, 0.05),
+               "gravity": ("acceleration", "positive", 9.7, 9.9)}
+
+#: Relative tolerance of ``rated_power = rated_torque * rated_speed``: catalogues round each
+#: rating to two or three significant figures (Table 1's motors are within 4.6 %).
+RATED_POWER_RTOL = 0.10
+
+#: Largest ``position_gain * controller period``: the position loop's time constant
+#: ``1 / position_gain`` must span at least 10 periods of the command it follows.
+MAX_POSITION_GAIN_PERIODS = 0.1
+
+#: Smallest ``2 pi current_bandwidth * velocity_integral_time``: in a cascade the torque loop
+#: must be at least 10 times faster than the velocity loop's integral action it serves.
+MIN_CURRENT_TO_VELOCITY_RATIO = 10.0
 _POINT_UNITS = ("mm", "mm", "mm", "deg")
 
 
@@ -386,10 +426,23 @@ class RobotParameters:
 
 
 def _read_text(path):
+    """The file's name (for messages) and its text: UTF-8, with or without a byte-order mark."""
     if path is None:
-        return (f"optaccel/data/{_DEFAULT_FILE}",
-                resources.files("optaccel").joinpath("data", _DEFAULT_FILE).read_text(encoding="utf-8"))
-    return str(path), Path(path).read_text(encoding="utf-8")
+        name, data = (f"optaccel/data/{_DEFAULT_FILE}",
+                      resources.files("optaccel").joinpath("data", _DEFAULT_FILE).read_bytes())
+    else:
+        name, data = str(path), Path(path).read_bytes()
+    try:
+        return name, data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        raise ValueError(f"{name}: not UTF-8 text (byte {error.start}: {error.reason})") from None
+
+
+@functools.lru_cache(maxsize=16)
+def _parse(text):
+    # parsing is 80 % of a load and the sensitivity study loads one text 170 times; the
+    # document is shared between calls, so nothing may modify it (the reader only reads)
+    return tomllib.loads(text)
 
 
 def parameter_entries(path=None):
@@ -418,11 +471,11 @@ def parameter_entries(path=None):
             elif isinstance(item, dict):
                 walk(item, dotted + ".")
 
-    walk(tomllib.loads(text), "")
+    walk(_parse(text), "")
     return rows
 
 
-def load_parameters(path=None, *, scale=None):
+def load_parameters(path=None, *, scale=None, plausible=True):
     """Load, convert to SI and validate a parameter file.
 
     Parameters
@@ -434,6 +487,10 @@ def load_parameters(path=None, *, scale=None):
         ``{"bodies.payload_mass": 1.5}``) before validation -- for
         sensitivity studies.  Keep the pantograph condition when scaling
         link lengths (scale ``la`` with ``lb`` or ``lc`` with ``ld``).
+    plausible : bool
+        Check each value against its plausible range and the physics ties
+        (default).  False keeps only the structural, sign and geometric
+        checks: for idealised models such as negligible link masses.
 
     Returns
     -------
@@ -443,15 +500,25 @@ def load_parameters(path=None, *, scale=None):
     ------
     ValueError
         One line, ``"<file>: <field path>: <problem>"``, for the first
-        problem found.
+        problem found: a structural fault, a value outside its plausible
+        range (:func:`plausible_range`) or values that physics ties
+        together disagreeing (:data:`RATED_POWER_RTOL`,
+        :data:`MAX_POSITION_GAIN_PERIODS`,
+        :data:`MIN_CURRENT_TO_VELOCITY_RATIO`, friction at the rated speed
+        above the rated torque); also a file that is not UTF-8 (a
+        byte-order mark is allowed) and a ``scale`` key that is not a
+        numeric entry.
     """
+    if not isinstance(plausible, bool):
+        raise ValueError(f"plausible must be True or False, got {plausible!r}")
+    scale = _check_scale(scale)
     name, text = _read_text(path)
     try:
-        document = tomllib.loads(text)
+        document = _parse(text)
     except tomllib.TOMLDecodeError as error:
         raise ValueError(f"{name}: not valid TOML: {error}") from None
     try:
-        return _Reader(document, scale or {}).parameters()
+        return _Reader(document, scale, plausible).parameters()
     except _FieldError as error:
         raise ValueError(f"{name}: {error.path}: {error.problem}") from None
 
@@ -479,6 +546,46 @@ def assumed_parameters(path=None):
 _NON_NUMERIC = {f"axes.{axis}.motor" for axis in AXES} | {"workspace.required_points"}
 
 
+def plausible_range(path):
+    """The plausible range the loader enforces for a numeric entry.
+
+    Parameters
+    ----------
+    path : str
+        Dotted path of a numeric entry, e.g. ``"controller.period"``.
+
+    Returns
+    -------
+    (float, float, str)
+        Inclusive bounds in SI and the SI unit, e.g. ``(5e-05, 0.05, "s")``.
+    """
+    parts = path.split(".") if isinstance(path, str) else []
+    schema = {("geometry",): _GEOMETRY, ("bodies",): _BODIES, ("controller",): _CONTROLLER}
+    schema |= {("bodies", link): _LINK for link in _LINKS}
+    schema |= {("axes", axis): _AXIS_SCHEMA[axis] for axis in AXES}
+    table = schema.get(tuple(parts[:-1]), {})
+    if not parts or parts[-1] not in table:
+        raise ValueError(f"path must be the dotted path of a numeric entry, got {path!r}")
+    dimension, _, low, high = table[parts[-1]]
+    return low, high, _SI_UNITS[dimension]
+
+
+_SI_UNITS = {dimension: unit for unit, (dimension, factor) in _UNITS.items() if factor == 1.0}
+
+
+def _check_scale(scale):
+    """``scale`` as a dict of dotted path to a finite real factor."""
+    if scale is None:
+        return {}
+    if not hasattr(scale, "items"):
+        raise ValueError(f"scale must be a mapping of dotted path to factor, got {type(scale).__name__}")
+    for key, factor in scale.items():
+        if (isinstance(factor, (bool, str, bytes)) or not hasattr(factor, "__float__")
+                or isinstance(factor, complex) or not math.isfinite(float(factor))):
+            raise ValueError(f"scale[{key!r}] must be a finite real number, got {factor!r}")
+    return {key: float(factor) for key, factor in scale.items()}
+
+
 class _FieldError(Exception):
     def __init__(self, path, problem):
         super().__init__(f"{path}: {problem}")
@@ -488,10 +595,12 @@ class _FieldError(Exception):
 class _Reader:
     """Walks the TOML document, converting and checking each entry."""
 
-    def __init__(self, document, scale):
+    def __init__(self, document, scale, plausible=True):
         self.document = document
+        self.plausible = plausible
         self.scale = dict(scale)
         self.sources = []
+        self.numeric = set()
 
     def parameters(self):
         sections = ("geometry", "bodies", "axes", "controller", "workspace")
@@ -504,7 +613,7 @@ class _Reader:
         axes = self._axes()
         controller = self._section("controller", _CONTROLLER)
         points = self._points()
-        unused = sorted(set(self.scale) - {key for key, _ in self.sources})
+        unused = sorted(set(self.scale) - self.numeric, key=str)
         if unused:
             raise _FieldError(unused[0], "cannot scale: no such numeric entry")
         params = RobotParameters(
@@ -512,6 +621,8 @@ class _Reader:
             controller_period_s=controller["period"], required_points=points,
             sources=tuple(self.sources))
         _check_geometry(params)
+        if self.plausible:
+            _check_physics(params)
         return params
 
     # -- structure -------------------------------------------------------------------------
@@ -541,8 +652,9 @@ class _Reader:
         self.sources.append((path, source))
         return entry
 
-    def _number(self, table, key, path, dimension, kind):
+    def _number(self, table, key, path, dimension, kind, low, high):
         entry = self._entry(table, key, path)
+        self.numeric.add(path)
         unit = entry.get("unit")
         if unit is None:
             raise _FieldError(path, f"missing 'unit' (a unit of {dimension})")
@@ -562,7 +674,12 @@ class _Reader:
                     "efficiency": "in (0, 1]"}[kind]
             shown = f"{value:.6g}" + ("" if unit == "1" else f" {unit}")
             raise _FieldError(path, f"must be {rule}, got {shown}")
-        return value * _UNITS[unit][1]
+        factor = _UNITS[unit][1]
+        if self.plausible and not low <= value * factor <= high:
+            suffix = "" if unit == "1" else f" {unit}"
+            raise _FieldError(path, f"{value:.6g}{suffix} is outside the plausible range "
+                              f"[{low / factor:.6g}, {high / factor:.6g}]{suffix}")
+        return value * factor
 
     def _section(self, name, schema, parent=None, prefix=""):
         path = prefix + name
@@ -692,3 +809,35 @@ def _check_geometry(params):
                     f"workspace.required_points[{i}]",
                     f"needs {axis.name} = {value:.6g} {unit}, outside axes.{axis.name} stroke "
                     f"[{axis.stroke_min:.6g}, {axis.stroke_max:.6g}] {unit}")
+
+
+def _check_physics(params):
+    """Values that physics ties together: ratings, friction, and the loops of each drive."""
+    period = params.controller_period_s
+    for axis in params.axes:
+        motor, path = axis.motor, f"axes.{axis.name}"
+        mechanical = motor.rated_torque_nm * motor.rated_speed_rad_s
+        if abs(motor.rated_power_w - mechanical) > RATED_POWER_RTOL * mechanical:
+            raise _FieldError(f"{path}.rated_power",
+                              f"{motor.rated_power_w:.6g} W differs from rated_torque x rated_speed = "
+                              f"{mechanical:.6g} W by more than {RATED_POWER_RTOL:.0%}")
+        friction = axis.friction.coulomb_nm + axis.friction.viscous_nm_s_per_rad * motor.rated_speed_rad_s
+        if friction >= motor.rated_torque_nm:
+            raise _FieldError(f"{path}.viscous_friction",
+                              f"friction at the rated speed, coulomb_friction + viscous_friction x "
+                              f"rated_speed = {friction:.6g} N*m, is not below the rated torque "
+                              f"{motor.rated_torque_nm:.6g} N*m")
+        servo = axis.servo
+        if servo.position_gain_per_s * period > MAX_POSITION_GAIN_PERIODS:
+            raise _FieldError(f"{path}.position_gain",
+                              f"position_gain x controller.period = {servo.position_gain_per_s:.6g} 1/s x "
+                              f"{period * 1e3:.6g} ms = {servo.position_gain_per_s * period:.3g} exceeds "
+                              f"{MAX_POSITION_GAIN_PERIODS:g} (the position loop must span at least "
+                              f"{1 / MAX_POSITION_GAIN_PERIODS:g} controller periods)")
+        ratio = 2.0 * math.pi * servo.current_bandwidth_hz * servo.velocity_integral_time_s
+        if ratio < MIN_CURRENT_TO_VELOCITY_RATIO:
+            raise _FieldError(f"{path}.current_bandwidth",
+                              f"2 pi x current_bandwidth x velocity_integral_time = {ratio:.3g} is below "
+                              f"{MIN_CURRENT_TO_VELOCITY_RATIO:g} (the torque loop must be at least "
+                              f"{MIN_CURRENT_TO_VELOCITY_RATIO:g} times faster than the velocity loop's "
+                              "integral action)")
