@@ -16,10 +16,9 @@ This module writes only; the experiments are in
 
 from __future__ import annotations
 
-import functools
 import io
 import os
-import tempfile
+import secrets
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -52,20 +51,26 @@ def atomic_write(path, data):
         temporary file is removed and the target left as it was.
     """
     path = Path(path)
-    fd, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    # the name is chosen before the file exists, so that an interrupt at any point after os.open
+    # still knows what to remove; O_EXCL never opens an existing file or follows a link, and the
+    # mode 0o666 is reduced by the umask as for any new file
+    temporary = path.parent / f".{path.name}.{secrets.token_hex(8)}.tmp"
+    flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_BINARY", 0)
+    try:
+        fd = os.open(temporary, flags, 0o666)
+    except FileExistsError:  # someone else's file: leave it alone
+        raise
+    except BaseException:
+        temporary.unlink(missing_ok=True)
+        raise
     try:
         with os.fdopen(fd, "wb") as file:
             file.write(data)
             file.flush()
             os.fsync(file.fileno())
-        # mkstemp creates the file private (0600); give it the mode a plain open() would
-        os.chmod(temporary, 0o666 & ~_umask())
         os.replace(temporary, path)
     except BaseException:  # also KeyboardInterrupt: the temporary file must not stay behind
-        try:
-            os.unlink(temporary)
-        except FileNotFoundError:
-            pass
+        temporary.unlink(missing_ok=True)
         raise
 
 
@@ -178,11 +183,3 @@ def write_csv(path, table):
     text.write(",".join(table.columns) + "\n")
     np.savetxt(text, table.values, fmt=f"%.{CSV_DIGITS}g", delimiter=",")
     atomic_write(path, text.getvalue().encode("ascii"))
-
-
-@functools.cache
-def _umask():
-    # os.umask can only be read by setting it: do it once, not on every file
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
