@@ -130,9 +130,11 @@ def test_parse_number_accepts_the_grammar(text, value):
 def test_parse_number_agrees_with_float_on_random_decimals():
     """Check 20 000 seeded random decimal strings: parsed exactly as float() parses them."""
     rng = np.random.default_rng(9)
-    for _ in range(20_000):
-        mantissa = f"{rng.integers(0, 10**6)}.{rng.integers(0, 10**6):06d}"
-        text = f"{rng.choice(['', '-', '+'])}{mantissa}e{rng.integers(-300, 300)}"
+    n = 20_000
+    signs = rng.choice(["", "-", "+"], n)
+    whole, fraction, exponent = rng.integers(0, 10**6, n), rng.integers(0, 10**6, n), rng.integers(-300, 300, n)
+    for sign, w, f, e in zip(signs, whole, fraction, exponent, strict=True):
+        text = f"{sign}{w}.{f:06d}e{e}"
         assert parse_number(text) == float(text), text
 
 
