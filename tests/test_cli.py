@@ -149,12 +149,13 @@ def test_non_finite_plan_is_an_error_not_nan_json():
     assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr, result.stderr
 
 
-def test_broken_pipe_is_an_io_error():
+@pytest.mark.parametrize("args", [["plan", *MOVE, "--json"], ["plan", *MOVE], ["--help"], ["--version"]])
+def test_broken_pipe_is_an_io_error(args):
     """Check that a closed pipe on stdout (as `| head -c 0`) is exit 3 with one line, no traceback."""
     read_end, write_end = os.pipe()
     os.close(read_end)  # the reader is gone before the first write: EPIPE for certain
     try:
-        result = subprocess.run([sys.executable, "-m", "optaccel", "plan", *MOVE, "--json"],
+        result = subprocess.run([sys.executable, "-m", "optaccel", *args],
                                 stdout=write_end, stderr=subprocess.PIPE, text=True, timeout=60)
     finally:
         os.close(write_end)

@@ -91,6 +91,11 @@ class _Parser(argparse.ArgumentParser):
     def error(self, message):
         raise _UsageError(message)
 
+    def _print_message(self, message, file=None):
+        # argparse ignores a failed write of --help or --version; here it is an I/O error
+        if message:
+            _emit(sys.stdout if file is None else file, message)
+
     def exit(self, status=0, message=None):
         if message:
             sys.stderr.write(message)
