@@ -216,6 +216,9 @@ def test_internal_error_is_one_line(monkeypatch):
     err = io.StringIO()
     assert main(["plan", *MOVE], out=io.StringIO(), err=err) == 4
     assert err.getvalue() == "optaccel: internal error (please report it): RuntimeError: boom second line\n"
+    monkeypatch.setenv("OPTACCEL_TRACEBACK", "1")
+    with pytest.raises(RuntimeError, match="boom"):
+        main(["plan", *MOVE], out=io.StringIO(), err=io.StringIO())
 
 
 def test_interrupt_is_exit_130(monkeypatch):
