@@ -12,7 +12,7 @@ and ``" 2"``.
 
 This module holds argument handling and printing only: the planning is in
 :mod:`optaccel.planner`, the experiments in :mod:`optaccel.experiments`,
-the file writing in :mod:`optaccel.output`.
+the file writing in ``optaccel.output``.
 """
 
 from __future__ import annotations

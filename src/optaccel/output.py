@@ -2,7 +2,7 @@
 """Writing the reproduction's files.
 
 * :func:`atomic_write` -- every file is written to a temporary file in its
-  own directory and renamed over the target (:func:`os.replace`), so an
+  own directory and renamed over the target (``os.replace``), so an
   interrupted, failed or concurrent run never leaves a truncated or empty
   file, and a symbolic link at the target is replaced, never followed.
 * :func:`save_figure` -- PNG or SVG whose bytes depend only on the figure:
@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["SVG_HASHSALT", "FigureTable", "atomic_write", "save_figure", "figure_table", "write_csv"]
+__all__ = ["SVG_HASHSALT", "CSV_DIGITS", "FigureTable", "atomic_write", "save_figure", "figure_table", "write_csv"]
 
 #: Salt of the ids matplotlib gives SVG clip paths and glyphs (random per run otherwise).
 SVG_HASHSALT = "optaccel"
@@ -108,8 +108,8 @@ class FigureTable:
     ----------
     columns : tuple of str
         Column headers, each ``"name [unit]"``.
-    values : ndarray, shape (n, len(columns))
-        One row per simulation time.
+    values : ndarray, shape (n, m)
+        One row per simulation time, one column per entry of ``columns``.
     """
 
     columns: tuple
