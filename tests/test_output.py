@@ -124,3 +124,20 @@ def test_mode_follows_the_umask(tmp_path):
     mask = os.umask(0o022)
     os.umask(mask)
     assert (tmp_path / "m").stat().st_mode & 0o777 == 0o666 & ~mask
+
+
+def test_concurrent_writers_leave_one_whole_file(tmp_path):
+    """Check that 8 threads writing one target 25 times each leave one writer's whole content, no leftovers."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    target = tmp_path / "shared.bin"
+    payloads = [bytes([k]) * (50_000 + k) for k in range(8)]
+
+    def writer(payload):
+        for _ in range(25):
+            atomic_write(target, payload)
+            assert target.read_bytes() in payloads
+
+    with ThreadPoolExecutor(8) as pool:
+        list(pool.map(writer, payloads))
+    assert target.read_bytes() in payloads and leftovers(tmp_path) == []
