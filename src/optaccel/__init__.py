@@ -9,6 +9,8 @@ Public API:
 * :func:`traditional_t`, :func:`s_curve`, :func:`time_optimal_s_curve` -- the
   paper's comparators and Ruckig's fastest S curve
   (:mod:`optaccel.comparators`);
+* :func:`plan_s` -- beyond the paper: the jerk-limited S curve of duration
+  ``tf`` with the smallest peak acceleration (:mod:`optaccel.optimal_s`);
 * :class:`TProfile`, :class:`RampProfile`, :class:`SProfile`, :class:`Profile` -- result objects
   (:mod:`optaccel.profiles`);
 * :mod:`optaccel.paper` -- the procedure exactly as printed.
@@ -16,6 +18,7 @@ Public API:
 
 from optaccel import paper  # noqa: F401  (optaccel.paper.plan_as_printed, as documented)
 from optaccel.comparators import s_curve, time_optimal_s_curve, traditional_t
+from optaccel.optimal_s import plan_s
 from optaccel.planner import BatchPlan, InfeasibleError, feasible_durations, min_time, plan, plan_batch
 from optaccel.profiles import Profile, RampProfile, SProfile, TProfile
 
@@ -31,6 +34,7 @@ __all__ = [
     "traditional_t",
     "s_curve",
     "time_optimal_s_curve",
+    "plan_s",
     "Profile",
     "TProfile",
     "RampProfile",
