@@ -229,3 +229,56 @@ def test_invariants_at_volume(cases):
                                             | dict(amax=profile.peak_acceleration)).tf
             assert shortest == pytest.approx(tf, rel=1e-9), m
     assert feasible > n // 3
+
+
+# The optimal S curve in the experiments, beside the paper's profiles (Figs. 8, 10-12)
+
+#: Simulated peak torque % of the optimal S on each figure's axis, as first computed
+#: (the paper's profiles reproduce 110.5 / 80.3 / 16.0, 99.7 / 94.7 / 13.8,
+#: 119.1 / 56.8 / 16.2 and 151.9 / 103.5 / 51.5).
+BEYOND_PEAKS = {"fig8": 16.130, "fig10": 13.883, "fig11": 16.272, "fig12": 51.636}
+
+
+@pytest.fixture(scope="module")
+def beyond(params):
+    from optaccel import experiments
+
+    return (experiments.single_axis(params, kinds=experiments.BEYOND_KINDS),
+            experiments.gate_move(params, kinds=experiments.BEYOND_KINDS))
+
+
+def test_plan_profile_optimal_s(params):
+    """Check that the experiments' optimal S is plan_s with the S curve's jerk limit."""
+    from optaccel import experiments
+
+    limits = experiments.axis_limits(params)[1]
+    assert experiments.plan_profile("optimal_s", 0.1, 0.3, 2.5, limits) == plan_s(
+        0.1, 0.3, 2.5, vmax=limits.vmax, amax=limits.amax, jmax=limits.amax / experiments.JERK_TIME_S)
+    with pytest.raises(ValueError, match="optimal_s"):
+        experiments.plan_profile("optimal", 0.1, 0.3, 2.5, limits)
+    for kinds in (("optimal",), (), ("optimal_s", "optimal_s")):
+        with pytest.raises(ValueError, match="kinds"):
+            experiments.single_axis(params, kinds=kinds)
+
+
+def test_beyond_peaks(params, beyond):
+    """Check the optimal S's simulated peaks per figure, its jerk bound and its boundary states."""
+    from optaccel import experiments
+
+    single, gate = beyond
+    peaks = experiments.beyond_peaks(params, single=single, gate=gate)
+    assert set(peaks) == set(BEYOND_PEAKS)
+    for name, value in BEYOND_PEAKS.items():
+        assert peaks[name]["optimal_s"] == pytest.approx(value, abs=1e-3), (name, peaks)
+    for experiment in (single, gate):
+        assert set(experiment.moves) == {"optimal_s"}
+        for m in experiments.metrics(experiment, params):
+            limits = experiments.axis_limits(params)[experiments.AXES.index(m.axis)]
+            assert m.kind == "optimal_s" and m.peak_jerk == pytest.approx(limits.jmax, rel=1e-12), m
+            assert all(math.isfinite(x) for x in (m.rms_torque_pct, m.energy_j, m.peak_tracking_error)), m
+    starts = np.concatenate([[0.0], np.cumsum(gate.durations_s)])
+    for k, profile in enumerate(gate.moves["optimal_s"].joint_profiles):
+        position, velocity, acceleration = profile.sample(starts)
+        np.testing.assert_allclose(position, gate.joint_points[:, k], atol=1e-9, err_msg=str(k))
+        np.testing.assert_allclose(velocity, 0.0, atol=1e-12, err_msg=str(k))
+        np.testing.assert_allclose(acceleration, 0.0, atol=1e-9, err_msg=str(k))

@@ -8,6 +8,10 @@
   through the four points of Sec. 3.3 in 8 s, all axes together.
 * :func:`metrics` -- beyond the paper: RMS torque, energy, tracking error
   and jerk of every profile.
+* :data:`BEYOND_KINDS`, :func:`beyond_peaks` -- beyond the paper: profiles
+  simulated beside the paper's three (``kinds=`` of :func:`single_axis` and
+  :func:`gate_move`), the jerk-limited minimum-acceleration S curve
+  (:func:`optaccel.plan_s`) with the S curve's jerk limit.
 
 **Limits** of each joint (:func:`axis_limits`), which the paper does not
 give: ``vmax`` is the motor's rated speed at the joint; ``amax`` the
@@ -54,12 +58,14 @@ import numpy as np
 from optaccel.comparators import s_curve, traditional_t
 from optaccel.dynamics import joint_to_motor, load_torque, reflected_inertia, transmission_ratios
 from optaccel.kinematics import check_strokes, forward_kinematics, inverse_kinematics
+from optaccel.optimal_s import plan_s
 from optaccel.parameters import AXES, load_parameters
 from optaccel.planner import InfeasibleError, min_time, plan
 from optaccel.servo import drive_tunings, plant_inertia, simulate_axes
 
 __all__ = [
     "KINDS",
+    "BEYOND_KINDS",
     "FIGURE_AXES",
     "JERK_TIME_S",
     "SETTLE_S",
@@ -82,10 +88,15 @@ __all__ = [
     "single_axis",
     "gate_move",
     "metrics",
+    "beyond_peaks",
 ]
 
 #: The three velocity profiles, as keys of :data:`optaccel.figures.STYLE`.
 KINDS = ("traditional_t", "s_curve", "optimal_t")
+
+#: Profiles beyond the paper, simulated on request beside :data:`KINDS`: the
+#: jerk-limited minimum-acceleration S curve (:func:`optaccel.plan_s`).
+BEYOND_KINDS = ("optimal_s",)
 
 #: Axis shown in each figure of the paper.
 FIGURE_AXES = {"fig8": "horizontal", "fig10": "waist", "fig11": "horizontal", "fig12": "vertical"}
@@ -159,16 +170,18 @@ def plan_profile(kind, theta0, thetaf, tf, limits, *, v0=0.0, vf=0.0):
     Parameters
     ----------
     kind : str
-        One of :data:`KINDS`.
+        One of :data:`KINDS` or :data:`BEYOND_KINDS`.
     theta0, thetaf, tf, v0, vf : float
         The move, as for :func:`optaccel.planner.plan`.
     limits : AxisLimits
+        The joint's limits.
 
     Returns
     -------
     Profile
-        :func:`optaccel.planner.plan`, :func:`optaccel.comparators.traditional_t` or
-        :func:`optaccel.comparators.s_curve` (jerk limit ``limits.jmax``).
+        :func:`optaccel.planner.plan`, :func:`optaccel.comparators.traditional_t`,
+        :func:`optaccel.comparators.s_curve` or :func:`optaccel.plan_s`
+        (both S curves with the jerk limit ``limits.jmax``).
     """
     bounds = dict(vmax=limits.vmax, amax=limits.amax, v0=v0, vf=vf)
     if kind == "optimal_t":
@@ -177,7 +190,20 @@ def plan_profile(kind, theta0, thetaf, tf, limits, *, v0=0.0, vf=0.0):
         return traditional_t(theta0, thetaf, tf, **bounds)
     if kind == "s_curve":
         return s_curve(theta0, thetaf, tf, jmax=limits.jmax, **bounds)
-    raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
+    if kind == "optimal_s":
+        return plan_s(theta0, thetaf, tf, jmax=limits.jmax, **bounds)
+    raise ValueError(f"kind must be one of {KINDS + BEYOND_KINDS}, got {kind!r}")
+
+
+def _check_kinds(kinds):
+    """The profile kinds to simulate, as a tuple; ValueError naming a bad one."""
+    kinds = tuple(kinds)
+    for kind in kinds:
+        if kind not in KINDS + BEYOND_KINDS:
+            raise ValueError(f"kinds must hold only {KINDS + BEYOND_KINDS}, got {kind!r}")
+    if not kinds or len(set(kinds)) != len(kinds):
+        raise ValueError(f"kinds must be non-empty and without repeats, got {kinds!r}")
+    return kinds
 
 
 @dataclass(frozen=True)
@@ -249,7 +275,7 @@ class MoveResult:
     Attributes
     ----------
     kind : str
-        One of :data:`KINDS`.
+        One of :data:`KINDS` or :data:`BEYOND_KINDS`.
     time_s : ndarray, shape (n,)
         Simulation time [s]: the move and :data:`SETTLE_S` after it.
     joint_profiles : tuple of Profile
@@ -339,7 +365,7 @@ class SingleAxisExperiment:
 
 
 def single_axis(params=None, *, axis="horizontal", start_pose=FIG8_START_POSE, end_pose=FIG8_END_POSE,
-                tf=FIG8_DURATION_S, settle_s=SETTLE_S, substeps=SUBSTEPS, inertia_setting=1.0):
+                tf=FIG8_DURATION_S, settle_s=SETTLE_S, substeps=SUBSTEPS, inertia_setting=1.0, kinds=KINDS):
     """Fig. 8: move one axis alone, same distance and time for each profile.
 
     Parameters
@@ -360,6 +386,9 @@ def single_axis(params=None, *, axis="horizontal", start_pose=FIG8_START_POSE, e
     inertia_setting : float
         The drives' inertia setting relative to the identified one
         (:func:`optaccel.servo.drive_tunings`).
+    kinds : sequence of str
+        The profiles to simulate, from :data:`KINDS` and
+        :data:`BEYOND_KINDS`; default the paper's three.
 
     Returns
     -------
@@ -373,14 +402,15 @@ def single_axis(params=None, *, axis="horizontal", start_pose=FIG8_START_POSE, e
     params = load_parameters() if params is None else params
     if axis not in AXES:
         raise ValueError(f"axis must be one of {AXES}, got {axis!r}")
+    kinds = _check_kinds(kinds)
     start = inverse_kinematics(params, start_pose)
     end_value = inverse_kinematics(params, end_pose)[AXES.index(axis)]
     return _axis_move(params, axis, start, end_value, tf, axis_limits(params)[AXES.index(axis)],
-                      settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+                      settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting, kinds=kinds)
 
 
 def _axis_move(params, axis, start, end_value, tf, limits, *, settle_s, substeps, skip_infeasible=False,
-               inertia_setting=1.0):
+               inertia_setting=1.0, kinds=KINDS):
     """One joint from ``start`` to ``end_value`` in ``tf``, the others held; see :func:`single_axis`."""
     column = AXES.index(axis)
     end = np.array(start, dtype=float)
@@ -389,7 +419,7 @@ def _axis_move(params, axis, start, end_value, tf, limits, *, settle_s, substeps
     joint_limits = list(axis_limits(params))
     joint_limits[column] = limits
     profiles = {}
-    for kind in KINDS:
+    for kind in kinds:
         try:
             profiles[kind] = tuple(plan_profile(kind, start[k], end[k], tf, joint_limits[k])
                                    for k in range(4))
@@ -509,7 +539,7 @@ class GateExperiment:
 
 
 def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SETTLE_S,
-              substeps=SUBSTEPS, inertia_setting=1.0):
+              substeps=SUBSTEPS, inertia_setting=1.0, kinds=KINDS):
     """Figs. 9-12: the gate move through the points in ``total_s``.
 
     Parameters
@@ -528,12 +558,16 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
     inertia_setting : float
         The drives' inertia setting relative to the identified one
         (:func:`optaccel.servo.drive_tunings`).
+    kinds : sequence of str
+        The profiles to simulate, from :data:`KINDS` and
+        :data:`BEYOND_KINDS`; default the paper's three.
 
     Returns
     -------
     GateExperiment
     """
     params = load_parameters() if params is None else params
+    kinds = _check_kinds(kinds)
     points = np.array(params.required_points if points is None else points, dtype=float)
     if points.ndim != 2 or points.shape[1] != 4 or len(points) < 2:
         raise ValueError(f"points must have shape (p, 4) with p >= 2, got {points.shape}")
@@ -545,7 +579,7 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
     durations = segment_durations(joints, limits, total_s)
     velocities = via_velocities(joints, durations)
     profiles = {}
-    for kind in KINDS:
+    for kind in kinds:
         profiles[kind] = tuple(
             SegmentedProfile(tuple(
                 plan_profile(kind, joints[i, k], joints[i + 1, k], durations[i], limits[k],
@@ -610,12 +644,12 @@ def metrics(experiment, params=None):
     Returns
     -------
     tuple of ProfileMetrics
-        Kinds in the order of :data:`KINDS`, axes in the order simulated.
+        Kinds in the order the experiment simulated them (that of
+        :data:`KINDS` by default), axes in the order simulated.
     """
     params = load_parameters() if params is None else params
     rows = []
-    for kind in KINDS:
-        move = experiment.moves[kind]
+    for kind, move in experiment.moves.items():
         for name, response in move.responses.items():
             ratio = params.axis(name).transmission.ratio
             rows.append(ProfileMetrics(
@@ -625,6 +659,37 @@ def metrics(experiment, params=None):
                 peak_jerk=move.joint_profiles[AXES.index(name)].peak_jerk,
                 peak_torque_rate_pct_s=response.peak_torque_rate_pct_s))
     return tuple(rows)
+
+
+def beyond_peaks(params=None, *, single=None, gate=None):
+    """Simulated peak torque of the profiles beyond the paper, per torque figure.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    single : SingleAxisExperiment, optional
+        Fig. 8's experiment holding the :data:`BEYOND_KINDS`; default
+        :func:`single_axis` ``(params, kinds=BEYOND_KINDS)``.
+    gate : GateExperiment, optional
+        The gate move holding the :data:`BEYOND_KINDS`; default
+        :func:`gate_move` ``(params, kinds=BEYOND_KINDS)``.
+
+    Returns
+    -------
+    dict of str to dict of str to float
+        For ``"fig8"``, ``"fig10"``, ``"fig11"`` and ``"fig12"``: the largest
+        ``|torque %|`` of the figure's axis (:data:`FIGURE_AXES`) by kind of
+        :data:`BEYOND_KINDS`, as simulated beside the paper's profiles.
+    """
+    params = load_parameters() if params is None else params
+    single = single_axis(params, kinds=BEYOND_KINDS) if single is None else single
+    gate = gate_move(params, kinds=BEYOND_KINDS) if gate is None else gate
+    peaks = {}
+    for name, axis in FIGURE_AXES.items():
+        experiment = single if name == "fig8" else gate
+        peaks[name] = {kind: experiment.moves[kind].peak_torque_pct(axis) for kind in BEYOND_KINDS}
+    return peaks
 
 
 _MOVED = ("SensitivityCase", "SensitivityStudy", "INERTIA_SETTING", "parameter_sensitivity", "move_sensitivity")
