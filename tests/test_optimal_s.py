@@ -282,3 +282,26 @@ def test_beyond_peaks(params, beyond):
         np.testing.assert_allclose(position, gate.joint_points[:, k], atol=1e-9, err_msg=str(k))
         np.testing.assert_allclose(velocity, 0.0, atol=1e-12, err_msg=str(k))
         np.testing.assert_allclose(acceleration, 0.0, atol=1e-9, err_msg=str(k))
+
+
+def test_optimal_s_figure(params):
+    """Check the figure builds headless: three panels, a curve per kind, the switch inset."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from optaccel import experiments, figures
+
+    experiment = experiments.single_axis(params, kinds=("optimal_t", "optimal_s"))
+    fig = figures.optimal_s_comparison(experiment)
+    try:
+        panels = fig.axes
+        assert len(panels) == 3 and len(panels[1].child_axes) == 1, panels  # and the inset
+        labels = [line.get_label() for line in panels[0].get_lines()]
+        assert labels == [figures.STYLE[kind]["label"] for kind in ("optimal_t", "optimal_s")], labels
+        ramp = experiment.moves["optimal_s"].joint_profiles[experiments.AXES.index("horizontal")].phase_durations[0]
+        title = panels[1].child_axes[0].get_title()
+        assert f"{1e3 * ramp:.1f} ms" in title, title
+    finally:
+        plt.close(fig)

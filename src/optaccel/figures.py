@@ -388,3 +388,68 @@ def fig12(experiment=None):
         Default :func:`optaccel.experiments.gate_move` ``()``.
     """
     return _gate_torque(experiment, "vertical")
+
+
+# Beyond the paper: the jerk-limited minimum-acceleration S curve (optaccel.plan_s),
+# kept together at the end of the module.
+STYLE["optimal_s"] = dict(color="tab:purple", linestyle=":", linewidth=2.0, label="minimum-acceleration S")
+__all__ += ["optimal_s_comparison"]
+
+
+def optimal_s_comparison(experiment=None):
+    """Velocity, acceleration and torque % of one axis, the optimal S among them.
+
+    Parameters
+    ----------
+    experiment : optaccel.experiments.SingleAxisExperiment, optional
+        Default :func:`optaccel.experiments.single_axis` of the S curve,
+        the optimal T and the optimal S (Fig. 8's move).  An inset zooms
+        on the optimal T's switch, where the optimal S ramps at its jerk
+        limit, when the experiment holds both.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    from optaccel.experiments import single_axis
+    from optaccel.parameters import AXES
+
+    if experiment is None:
+        experiment = single_axis(kinds=("s_curve", "optimal_t", "optimal_s"))
+    column = AXES.index(experiment.axis)
+    unit = "m" if experiment.axis in ("vertical", "horizontal") else "rad"
+    fig, axes = plt.subplots(3, 1, figsize=(7.0, 7.0), sharex=True, layout="constrained")
+    for kind, move in experiment.moves.items():
+        profile = move.joint_profiles[column]
+        t = np.linspace(0.0, profile.duration, 4001)
+        _, velocity, acceleration = profile.sample(t)
+        axes[0].plot(t, velocity, **STYLE[kind])
+        axes[1].plot(t, acceleration, **STYLE[kind])
+        response = move.responses[experiment.axis]
+        axes[2].plot(response.time_s, response.torque_pct,
+                     **(STYLE[kind] | dict(label=f"{STYLE[kind]['label']} (peak {response.peak_torque_pct:.1f} %)")))
+    if {"optimal_t", "optimal_s"} <= set(experiment.moves):
+        switch = experiment.moves["optimal_t"].joint_profiles[column].t1
+        ramp = experiment.moves["optimal_s"].joint_profiles[column].phase_durations[0]
+        peak = experiment.moves["optimal_t"].joint_profiles[column].peak_acceleration
+        inset = axes[1].inset_axes([0.3, 0.6, 0.36, 0.36])
+        for kind in ("optimal_t", "optimal_s"):
+            profile = experiment.moves[kind].joint_profiles[column]
+            t = np.linspace(max(0.0, switch - 4.0 * ramp), min(profile.duration, switch + 4.0 * ramp), 801)
+            inset.plot(t, profile.sample(t)[2], **STYLE[kind])
+        inset.set_ylim(-1.3 * peak, 1.3 * peak)
+        inset.set_title(f"at the switch, {1e3 * ramp:.1f} ms ramps", fontsize="x-small")
+        inset.tick_params(labelsize="x-small")
+        inset.grid(True, alpha=0.3)
+    axes[0].set_ylabel(f"velocity [{unit}/s]")
+    axes[1].set_ylabel(f"acceleration [{unit}/s²]")
+    axes[2].set_ylabel("torque [% of rated]")
+    axes[2].set_xlabel("time [s]")
+    axes[0].set_title(f"{experiment.axis} axis alone, {experiment.tf:g} s", fontsize="medium")
+    axes[0].legend(loc="upper right", fontsize="small")
+    axes[2].legend(loc="upper right", fontsize="small")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    return fig
