@@ -662,7 +662,7 @@ def metrics(experiment, params=None):
 
 
 def beyond_peaks(params=None, *, single=None, gate=None):
-    """Simulated peak torque of the profiles beyond the paper, per torque figure.
+    """Simulated peak torque of the beyond-the-paper profiles, per figure.
 
     Parameters
     ----------

@@ -397,7 +397,7 @@ __all__ += ["optimal_s_comparison"]
 
 
 def optimal_s_comparison(experiment=None):
-    """Velocity, acceleration and torque % of one axis, the optimal S among them.
+    """Velocity, acceleration and torque % of one axis, with the optimal S.
 
     Parameters
     ----------
