@@ -143,6 +143,29 @@ def test_closed_form_against_bisection():
     assert compared > 500
 
 
+@pytest.mark.parametrize("length, time", [(1e-80, 1e-30), (1e60, 1e40), (1e-3, 1e3)])
+def test_scale_invariance(length, time):
+    """Check that 40 seeded moves in other units give the same profile, scaled (Ruckig's tolerances are absolute)."""
+    move = jerk_moves(5, 40)
+    units = dict(theta0=length, thetaf=length, tf=time, vmax=length / time, amax=length / time ** 2,
+                 jmax=length / time ** 3, v0=length / time, vf=length / time)
+    for i in range(40):
+        m = row(move, i)
+        try:
+            reference = plan_s(**m)
+        except InfeasibleError as exc:
+            with pytest.raises(InfeasibleError) as scaled:
+                plan_s(**{k: v * units[k] for k, v in m.items()})
+            assert scaled.value.limit == exc.limit and scaled.value.min_time == pytest.approx(
+                exc.min_time * time, rel=1e-9), (m, str(scaled.value))
+            continue
+        scaled = plan_s(**{k: v * units[k] for k, v in m.items()})
+        assert scaled.peak_acceleration == pytest.approx(reference.peak_acceleration * length / time ** 2,
+                                                         rel=2e-6, abs=1e-300), m
+        np.testing.assert_allclose(np.array(scaled.phase_durations) / time, reference.phase_durations,
+                                   rtol=1e-5, atol=1e-9 * m["tf"], err_msg=str(m))
+
+
 #: Moves where the LP's grid resolves the jerk phases (jerk time 5-25 % of tf) and the
 #: boundary velocities leave room for its velocity margin.
 LP_MOVES = [

@@ -174,9 +174,9 @@ def _search(theta0, thetaf, tf, vmax, amax, jmax, v0, vf):
     if lower == 0.0:  # constant velocity v0 = vf = D/tf
         return _phases(theta0, thetaf, tf, vmax, amax, jmax, v0, vf, 0.0, 0.0, 0.0, tf)
 
-    def attempt(limit):
+    def attempt(limit):  # Ruckig's profile of duration tf under the limit, in scaled units, or None
         try:
-            return _ruckig(s_curve, theta0, thetaf, tf, vmax=vmax, amax=limit, jmax=jmax, v0=v0, vf=vf)
+            return _ruckig(theta0, thetaf, tf, vmax, limit, jmax, v0, vf, scaled=True)
         except InfeasibleError:
             return None
 
@@ -191,6 +191,15 @@ def _search(theta0, thetaf, tf, vmax, amax, jmax, v0, vf):
             limit, why = "jerk", f"no profile within jmax = {jmax:.6g} and vmax reaches thetaf in tf (jerk limit)"
         raise _infeasible(theta0, thetaf, tf, vmax, amax, jmax, v0, vf, limit, why)
     lower = min(lower, upper)
+    # the minimum is usually just above the paper's: bracket it from below first
+    step = 1e-3
+    while lower * (1.0 + step) < upper:
+        profile = attempt(lower * (1.0 + step))
+        if profile is not None:
+            upper, best = lower * (1.0 + step), profile
+            break
+        lower *= 1.0 + step
+        step *= 8.0
     while upper > lower * (1.0 + PEAK_RTOL):
         middle = math.sqrt(lower * upper)  # geometric: the bracket may span decades
         if not lower < middle < upper:
@@ -200,18 +209,15 @@ def _search(theta0, thetaf, tf, vmax, amax, jmax, v0, vf):
             lower = middle
         else:
             upper, best = middle, profile
-    return SProfile(theta0, thetaf, tf, v0, vf, vmax, amax, jmax,
-                    phase_durations=best.phase_durations, phase_jerks=best.phase_jerks,
-                    phase_positions=best.phase_positions, phase_velocities=best.phase_velocities,
-                    phase_accelerations=best.phase_accelerations)
+    return _unscale(best, theta0, thetaf, tf, vmax, amax, jmax, v0, vf)
 
 
 def _infeasible(theta0, thetaf, tf, vmax, amax, jmax, v0, vf, limit, why):
     """The InfeasibleError of plan_s, with Ruckig's shortest and next feasible durations."""
-    shortest = _ruckig(time_optimal_s_curve, theta0, thetaf, vmax=vmax, amax=amax, jmax=jmax, v0=v0, vf=vf).tf
+    shortest = _ruckig(theta0, thetaf, None, vmax, amax, jmax, v0, vf, time_unit=tf).tf
     following = max(tf, shortest)
     try:
-        _ruckig(s_curve, theta0, thetaf, tf, vmax=vmax, amax=amax, jmax=jmax, v0=v0, vf=vf)
+        _ruckig(theta0, thetaf, tf, vmax, amax, jmax, v0, vf)
     except InfeasibleError as exc:
         following = exc.next_time
     where = f"the shortest feasible tf is {shortest:.9g} s"
@@ -221,19 +227,51 @@ def _infeasible(theta0, thetaf, tf, vmax, amax, jmax, v0, vf, limit, why):
                            limit=limit, min_time=shortest, next_time=following)
 
 
-def _ruckig(function, *args, amax, **kwargs):
-    """Call a Ruckig comparator; after its rare numerical failure, again with amax lowered by 1e-9.
+def _ruckig(theta0, thetaf, tf, vmax, amax, jmax, v0, vf, *, time_unit=None, scaled=False):
+    """Ruckig's profile of duration ``tf`` (its fastest for ``tf=None``), planned in scaled units.
 
-    Ruckig throws for about 3 in 10 000 of these calls (its step 1 finds
-    no profile where one exists); a profile under the lowered limit still
-    meets the original one.
+    Ruckig's tolerances are absolute, so the move is planned in units of
+    ``time_unit`` (default ``tf``) and of ``vmax`` times it, where it is of
+    order one, and the profile scaled back.  Ruckig throws for about 3 in
+    10 000 of these calls (its step 1 finds no profile where one exists);
+    the call is then repeated with ``amax`` lowered by 1e-9, whose profile
+    still meets the original limit.  Raises InfeasibleError (durations in
+    s) as :func:`optaccel.comparators.s_curve` does.  With ``scaled=True``
+    the profile stays in the scaled units (see :func:`_unscale`).
     """
+    unit = tf if time_unit is None else time_unit
+    length = vmax * unit
+    move = dict(vmax=1.0, amax=amax * unit / vmax, jmax=jmax * unit * (unit / vmax), v0=v0 / vmax, vf=vf / vmax)
+    distance = (thetaf - theta0) / length
+
+    def call(scale):
+        limits = move | dict(amax=move["amax"] * scale)
+        if tf is None:
+            return time_optimal_s_curve(0.0, distance, **limits)
+        return s_curve(0.0, distance, 1.0, **limits)
+
     try:
-        return function(*args, amax=amax, **kwargs)
-    except InfeasibleError:
-        raise
-    except (RuckigError, ValueError):
-        return function(*args, amax=amax * (1.0 - 1e-9), **kwargs)
+        try:
+            profile = call(1.0)
+        except InfeasibleError:
+            raise
+        except (RuckigError, ValueError):
+            profile = call(1.0 - 1e-9)
+    except InfeasibleError as exc:
+        raise InfeasibleError(str(exc), limit=exc.limit, min_time=exc.min_time * unit,
+                              next_time=exc.next_time * unit) from None
+    return profile if scaled else _unscale(profile, theta0, thetaf, unit, vmax, amax, jmax, v0, vf)
+
+
+def _unscale(scaled, theta0, thetaf, unit, vmax, amax, jmax, v0, vf):
+    """A profile planned in units of ``unit`` s and ``vmax * unit``, in the move's own units."""
+    length, rate = vmax * unit, vmax / unit
+    return SProfile(theta0, thetaf, scaled.tf * unit, v0, vf, vmax, amax, jmax,
+                    phase_durations=tuple(t * unit for t in scaled.phase_durations),
+                    phase_jerks=tuple(j * (rate / unit) for j in scaled.phase_jerks),
+                    phase_positions=tuple(theta0 + p * length for p in scaled.phase_positions),
+                    phase_velocities=tuple(v * vmax for v in scaled.phase_velocities),
+                    phase_accelerations=tuple(a * rate for a in scaled.phase_accelerations))
 
 
 def lp_min_peak_acceleration_jerk(theta0, thetaf, tf, *, vmax, amax, jmax, v0=0.0, vf=0.0,
