@@ -38,9 +38,11 @@ limit ``a`` with Ruckig deciding whether a profile of duration exactly
 ``tf`` exists under ``(vmax, a, jmax)``.  The set of such profiles grows
 with ``a``, so the answer is monotone; the bracket starts at the paper's
 minimum (no jerk limit, :func:`optaccel.plan`) and at ``jmax tf / 2``,
-which no acceleration with zero boundary values can exceed, and the search
-stops at the relative width :data:`PEAK_RTOL`.  The profile is Ruckig's of
-duration ``tf`` at the upper end.
+which no acceleration with zero boundary values can exceed, is narrowed
+upward from the paper's minimum (where the optimum usually lies close)
+and then bisected to the relative width :data:`PEAK_RTOL`.  The profile is
+Ruckig's of duration ``tf`` at the upper end.  Ruckig's tolerances are
+absolute, so it plans in units of ``tf`` and ``vmax tf``.
 
 :func:`lp_min_peak_acceleration_jerk` is an independent check (a linear
 program over piecewise-constant jerk); it lives here, beside the function
@@ -65,7 +67,10 @@ from optaccel.profiles import SProfile
 __all__ = ["PEAK_RTOL", "plan_s", "lp_min_peak_acceleration_jerk"]
 
 #: Relative width at which the bisection of the boundary-velocity case stops:
-#: the returned peak exceeds the minimum by at most this fraction.
+#: the returned peak exceeds the minimum, as Ruckig decides feasibility, by at
+#: most this fraction.  (Where the duration depends on the limit only to second
+#: order -- an acceleration triangle at the shortest time -- Ruckig's duration
+#: tolerance of 1e-12 moves the decided minimum by up to about 2e-6.)
 PEAK_RTOL = 1e-9
 
 
