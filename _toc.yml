@@ -28,6 +28,7 @@ parts:
     numbered: true
     chapters:
       - file: notebooks/41_tradeoffs
+      - file: notebooks/45_optimal_s
       - file: notebooks/42_min_time_and_ruckig
       - file: notebooks/43_speed
   - caption: Reference
