@@ -1,0 +1,360 @@
+# report.py - the reproduction report: each claim of the paper, checked
+"""The reproduction report: the paper's claims against what the companion finds.
+
+:func:`claims` runs the checks behind the book's reproduction report and
+returns one :class:`Claim` per claim of the paper: the claim, the paper's
+evidence for it, the companion's result (the numbers computed here), a
+status and a note.  The status is computed from the check, never chosen by
+hand; its values are :data:`STATUSES`.  Each claim has its own builder,
+a function of the check's numbers only, so the rule that turns numbers into
+a status can be tested without running the studies.
+
+This module computes and words the report; it renders nothing
+(:func:`optaccel.tables.html_table` does) and holds no algorithm of its own:
+the checks are those of :mod:`optaccel.optimality`, :mod:`optaccel.paper`,
+:mod:`optaccel.derivation.errata`, :mod:`optaccel.dynamics`,
+:mod:`optaccel.experiments` and :mod:`optaccel.sensitivity`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from optaccel import experiments, paper, sensitivity
+from optaccel.derivation.errata import errata
+from optaccel.dynamics import joint_forces, transmission_ratios
+from optaccel.optimality import lp_min_peak_acceleration
+from optaccel.parameters import AXES, load_parameters
+from optaccel.planner import InfeasibleError, plan
+from optaccel.sampling import random_moves
+
+__all__ = [
+    "STATUSES",
+    "HEADER",
+    "LP_MOVES",
+    "LP_SEED",
+    "NEGLIGIBLE_PCT",
+    "Claim",
+    "claims",
+]
+
+#: The values of :attr:`Claim.status`, and what each means.
+STATUSES = {
+    "reproduced (linear program)": "an independent optimisation finds no better solution",
+    "reproduced (derivation)": "SymPy derives the printed result",
+    "reproduced (computation)": "the printed procedure is correct on every random move",
+    "reproduced (simulation)": "the same conclusion on the simulated robot (an assumed model)",
+    "corrected": "the printed procedure fails, the corrected one passes the check",
+    "partly": "holds in part: the check fails for some cases or for a stated part",
+    "not reproduced": "the check fails",
+}
+
+#: Column titles of the report's table, in the order of :class:`Claim`'s fields.
+HEADER = ("claim", "the paper's evidence", "our result", "status", "why")
+
+#: Random moves of the linear-program check, and their seed (:func:`optaccel.sampling.random_moves`).
+LP_MOVES = 40
+LP_SEED = 7
+
+#: Velocity terms below this share of rated torque count as negligible [%].
+NEGLIGIBLE_PCT = 1.0
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One claim of the paper and what the companion finds.
+
+    Attributes
+    ----------
+    claim : str
+        What the paper claims, with its section or figure.
+    evidence : str
+        The paper's evidence for it.
+    result : str
+        The companion's result, with the numbers of its check.
+    status : str
+        One of :data:`STATUSES`, computed from the check.
+    note : str
+        Why the status is what it is, or what qualifies it.
+    """
+
+    claim: str
+    evidence: str
+    result: str
+    status: str
+    note: str
+
+    @property
+    def row(self):
+        """The claim as a row of the report's table (:data:`HEADER`)."""
+        return (self.claim, self.evidence, self.result, self.status, self.note)
+
+
+def claims(params=None):
+    """Run every check of the reproduction report.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        The robot model of the simulated claims; default
+        :func:`optaccel.parameters.load_parameters`.
+
+    Returns
+    -------
+    tuple of Claim
+        In the order of the paper: optimality, the printed procedure, the
+        arm's geometry, the dynamics, Fig. 8, Figs. 9-12, the conclusion.
+    """
+    params = load_parameters() if params is None else params
+    excess, below = _lp_check()
+    least = least_acceleration_claim(excess, below)
+    verdicts = {record.equation: record.verdict for record in errata()}
+    gate = experiments.gate_move(params)
+    share = _velocity_term_share(params, gate)
+    worst = int(np.argmax(share))
+    single = experiments.single_axis(params)
+    group = {axis: gate.peak_torque_pct(axis) for axis in ("waist", "horizontal", "vertical")}
+    moves = sensitivity.move_sensitivity(params)
+    return (
+        least,
+        printed_procedure_claim(paper.compare_with_corrected(), least.status != "not reproduced"),
+        arm_geometry_claim(verdicts["2"], verdicts["3"]),
+        dynamics_claim(verdicts["4"], float(share[worst]), AXES[worst]),
+        single_axis_claim(single.peak_torque_pct()),
+        axis_group_claim(group, gate.max_via_point_error_mm),
+        conclusion_claim(len(moves.cases), len(moves.failures)),
+    )
+
+
+def least_acceleration_claim(excess, below):
+    """Claim 1 (Sec. 2) from the linear-program check.
+
+    Parameters
+    ----------
+    excess : sequence of float
+        Per compared move, the LP's minimum over the planner's ``|a|``, minus 1.
+    below : int
+        Moves where the LP's minimum is below the planner's ``|a|``.
+
+    Returns
+    -------
+    Claim
+        ``"reproduced (linear program)"`` when no move is below.
+    """
+    return Claim(
+        "The T profile of least constant acceleration meets the move's distance, time and limits, "
+        "and no profile needs less (Sec. 2).",
+        "Argument and eqs. 9-15; no numerical check.",
+        f"A linear program over all piecewise-constant profiles (N = 300) is never below the planner's |a| "
+        f"on {len(excess)} random moves ({below} below); it exceeds it by at most {max(excess, default=np.nan):.1e} "
+        "(discretisation).",
+        "reproduced (linear program)" if below == 0 and len(excess) else "not reproduced",
+        "Holds for every shape once the corrected planner is used.")
+
+
+def printed_procedure_claim(study, corrected_is_optimal):
+    """Claim 2 (Sec. 2): the procedure as printed.
+
+    Parameters
+    ----------
+    study : PrintedStudy
+        :func:`optaccel.paper.compare_with_corrected`.
+    corrected_is_optimal : bool
+        Whether the corrected planner passed the check of claim 1.
+
+    Returns
+    -------
+    Claim
+        ``"reproduced (computation)"`` when the printed procedure is
+        correct on every move that has a profile; ``"corrected"`` when it
+        is not but the corrected planner is optimal; else ``"not
+        reproduced"``.
+    """
+    if study.printed_correct == study.feasible:
+        status = "reproduced (computation)"
+    else:
+        status = "corrected" if corrected_is_optimal else "not reproduced"
+    return Claim(
+        "The procedure of Sec. 2 (branch rule, eqs. 11, 13, 15) computes that profile.",
+        "The derivation as printed.",
+        f"On {study.n} random moves it returns a correct profile for {study.printed_correct} of the "
+        f"{study.feasible} that have one ({study.printed_correct / study.feasible:.1%}).",
+        status,
+        "Eq. 13's denominator is misprinted, the branch rule is not the exact condition, and Case B "
+        "only cruises at +vmax; see the errata and chapter 5.")
+
+
+def arm_geometry_claim(verdict_2, verdict_3):
+    """Claim 3 (Sec. 1): the arm angles of eqs. 2-3.
+
+    Parameters
+    ----------
+    verdict_2, verdict_3 : str
+        :attr:`optaccel.derivation.errata.Erratum.verdict` of eqs. 2 and 3.
+
+    Returns
+    -------
+    Claim
+        ``"reproduced (derivation)"`` when both agree.
+    """
+    return Claim(
+        "Eqs. 2-3 give the arm angles from the two slider positions.", "Fig. 1 and the formulas.",
+        f"Derived from the link definitions; SymPy finds the printed forms identical: eq. 2 {verdict_2}, "
+        f"eq. 3 {verdict_3}.",
+        "reproduced (derivation)" if verdict_2 == verdict_3 == "agrees" else "not reproduced",
+        "In the configuration the formulas imply (stated in optaccel.derivation.arm).")
+
+
+def dynamics_claim(verdict_4, share_pct, axis):
+    """Claim 4 (Sec. 1): eq. 4, with the velocity terms neglected.
+
+    Parameters
+    ----------
+    verdict_4 : str
+        :attr:`optaccel.derivation.errata.Erratum.verdict` of eq. 4.
+    share_pct : float
+        Largest velocity-term torque of the gate move, % of rated torque.
+    axis : str
+        The axis where it occurs.
+
+    Returns
+    -------
+    Claim
+        ``"reproduced (derivation)"`` when eq. 4 agrees and ``share_pct``
+        is at most :data:`NEGLIGIBLE_PCT`; ``"partly"`` when only eq. 4
+        agrees.
+    """
+    if verdict_4 != "agrees":
+        status = "not reproduced"
+    else:
+        status = "reproduced (derivation)" if share_pct <= NEGLIGIBLE_PCT else "partly"
+    return Claim(
+        "Lagrange's equations give Q = D(q) q'' + h(q, q') + G(q) (eq. 4), h negligible at low speed.",
+        "Eqs. 1 and 4; eq. 5 missing; no numbers.",
+        f"Eq. 4 derived with every entry (eq. 5 reconstructed) and checked numerically; in the gate move the "
+        f"velocity terms reach {share_pct:.1f} % of rated torque on the {axis} axis "
+        "(before transmission losses).",
+        status,
+        "The form holds; whether h is negligible depends on the speed -- the waist's turn pulls the "
+        "horizontal slider outwards.")
+
+
+def single_axis_claim(peaks):
+    """Claim 5 (Fig. 8): the single axis's torque peaks.
+
+    Parameters
+    ----------
+    peaks : dict of str to float
+        Peak torque [% of rated] by kind (:data:`optaccel.experiments.KINDS`).
+
+    Returns
+    -------
+    Claim
+        ``"reproduced (simulation)"`` when the optimal T has the lowest
+        peak (:attr:`optaccel.sensitivity.SensitivityCase.holds`).
+    """
+    holds = _lowest(peaks)
+    return Claim(
+        "Single axis (Fig. 8): the optimal T curve has the lowest torque peak.",
+        "Measured P0-01 torque curves; no numbers.",
+        "Simulated peaks: " + ", ".join(f"{k} {v:.1f} %" for k, v in peaks.items()) + ".",
+        "reproduced (simulation)" if holds else "not reproduced",
+        "Same ordering, by simulation on an assumed model, not by measurement.")
+
+
+def axis_group_claim(group, via_error_mm):
+    """Claim 6 (Figs. 9-12): the torque peaks of the gate move.
+
+    Parameters
+    ----------
+    group : dict of str to dict of str to float
+        By axis, the peak torque [% of rated] by kind.
+    via_error_mm : float
+        Largest distance of the simulated path from a via point [mm].
+
+    Returns
+    -------
+    Claim
+        ``"reproduced (simulation)"`` when the optimal T has the lowest
+        peak on every axis, ``"partly"`` when on some.
+    """
+    holds = [_lowest(peaks) for peaks in group.values()]
+    return Claim(
+        "Axis group (Figs. 9-12): lowest torque peaks on the waist, horizontal and vertical axes.",
+        "Measured P0-01 torque curves of the 8 s gate move; no numbers.",
+        "; ".join(f"{axis}: " + ", ".join(f"{k} {v:.1f} %" for k, v in p.items()) for axis, p in group.items())
+        + f". Via points met to {via_error_mm:.3f} mm.",
+        _share_status(sum(holds), len(holds)),
+        "Same ordering, simulated; the continuous-curve command is read as segment-wise joint planning.")
+
+
+def conclusion_claim(cases, failures):
+    """Claim 7 (conclusion): the optimal T makes the best use of the drives.
+
+    Parameters
+    ----------
+    cases : int
+        Moves of :func:`optaccel.sensitivity.move_sensitivity`.
+    failures : int
+        Those where another profile has the lower peak.
+
+    Returns
+    -------
+    Claim
+        ``"reproduced (simulation)"`` when it holds in every move,
+        ``"partly"`` when in some.
+    """
+    return Claim(
+        "The optimal T curve makes the best use of the drives (conclusion).",
+        "The two experiments above.",
+        f"Holds in {cases - failures} of {cases} other single-axis moves; for the model variants "
+        "(each assumed parameter x 0.5 and x 1.5) see the sensitivity chapter.",
+        _share_status(cases - failures, cases),
+        "It fails for moves with almost no spare time when the drive's inertia setting is far from the "
+        "pose's inertia; and the optimal curve costs more energy and tracks worse (chapter 'The trade-off').")
+
+
+def _share_status(held, compared):
+    """The status of a simulated claim that holds in ``held`` of ``compared`` cases."""
+    if compared and held == compared:
+        return "reproduced (simulation)"
+    return "partly" if held else "not reproduced"
+
+
+def _lowest(peaks):
+    """Whether the optimal T has the lowest peak, by the sensitivity studies' rule."""
+    return sensitivity.SensitivityCase("report", "", "", dict(peaks)).holds is True
+
+
+def _lp_check():
+    """The planner's ``|a|`` against the linear program on random moves.
+
+    Moves that are infeasible or need no acceleration are not compared.
+    """
+    moves = random_moves(np.random.default_rng(LP_SEED), LP_MOVES)
+    excess, below = [], 0
+    for i in range(LP_MOVES):
+        move = {k: float(v[i]) for k, v in moves.items()}
+        try:
+            profile = plan(**move)
+        except InfeasibleError:
+            continue
+        if profile.a == 0:
+            continue
+        lp = lp_min_peak_acceleration(**{k: v for k, v in move.items() if k != "amax"})
+        excess.append(lp / abs(profile.a) - 1)
+        below += lp < abs(profile.a) * (1 - 1e-6)
+    return excess, below
+
+
+def _velocity_term_share(params, gate):
+    """Largest motor torque of the velocity terms ``h`` in the gate move, % of rated, per axis."""
+    move = gate.moves["optimal_t"]
+    t = np.linspace(0.0, gate.duration_s, 2001)
+    q, qd, qdd = (np.stack([profile.sample(t)[k] for profile in move.joint_profiles], axis=-1)
+                  for k in range(3))
+    velocity_terms = joint_forces(params, q, qd, qdd) - joint_forces(params, q, np.zeros_like(qd), qdd)
+    rated = np.array([params.axis(name).motor.rated_torque_nm for name in AXES])
+    return np.max(np.abs(velocity_terms / transmission_ratios(params)), axis=0) / rated * 100

@@ -1,0 +1,129 @@
+# test_report.py - the reproduction report: statuses computed from the checks, numbers from the studies
+"""The reproduction report of :mod:`optaccel.report`.
+
+Each claim's builder is a function of its check's numbers, so the rule
+from numbers to status is tested on made-up evidence (every status a claim
+can take), and the full report is run once against reference values: the
+statuses and numbers the book shows today.
+"""
+
+from types import SimpleNamespace
+
+import pytest
+
+from optaccel import experiments, paper, report
+from optaccel.experiments import TIE_PCT
+
+PEAKS = {"traditional_t": 110.5, "s_curve": 80.3, "optimal_t": 16.0}
+
+
+@pytest.mark.parametrize("excess, below, status", [
+    ([1.1e-5, 2e-7], 0, "reproduced (linear program)"),
+    ([1.1e-5, -0.5], 1, "not reproduced"),
+    ([], 0, "not reproduced"),  # nothing compared is no evidence
+])
+def test_least_acceleration_status(excess, below, status):
+    """Check claim 1: reproduced only when the LP is never below the planner on some moves."""
+    claim = report.least_acceleration_claim(excess, below)
+    assert claim.status == status, (excess, below)
+    assert f"on {len(excess)} random moves ({below} below)" in claim.result
+
+
+@pytest.mark.parametrize("correct, feasible, optimal, status", [
+    (608204, 608204, True, "reproduced (computation)"),
+    (147301, 608204, True, "corrected"),
+    (147301, 608204, False, "not reproduced"),
+])
+def test_printed_procedure_status(correct, feasible, optimal, status):
+    """Check claim 2: corrected when the printed procedure fails and the corrected planner is optimal."""
+    study = SimpleNamespace(n=1_000_000, printed_correct=correct, feasible=feasible)
+    claim = report.printed_procedure_claim(study, optimal)
+    assert claim.status == status, (correct, feasible, optimal)
+    assert f"{correct} of the {feasible} that have one ({correct / feasible:.1%})" in claim.result
+
+
+@pytest.mark.parametrize("verdicts, status", [
+    (("agrees", "agrees"), "reproduced (derivation)"),
+    (("agrees", "differs"), "not reproduced"),
+    (("differs", "agrees"), "not reproduced"),
+])
+def test_arm_geometry_status(verdicts, status):
+    """Check claim 3: reproduced when SymPy finds both printed arm angles equal to the derived ones."""
+    assert report.arm_geometry_claim(*verdicts).status == status, verdicts
+
+
+@pytest.mark.parametrize("verdict, share, status", [
+    ("agrees", report.NEGLIGIBLE_PCT, "reproduced (derivation)"),
+    ("agrees", 5.6, "partly"),
+    ("differs", 0.5, "not reproduced"),
+])
+def test_dynamics_status(verdict, share, status):
+    """Check claim 4: partly when eq. 4 holds but the velocity terms are not negligible."""
+    claim = report.dynamics_claim(verdict, share, "horizontal")
+    assert claim.status == status, (verdict, share)
+    assert f"reach {share:.1f} % of rated torque on the horizontal axis" in claim.result
+
+
+@pytest.mark.parametrize("optimal, status", [
+    (16.0, "reproduced (simulation)"),
+    (80.3 + 0.5 * TIE_PCT, "reproduced (simulation)"),  # a tie within rounding counts as the lowest
+    (80.4, "not reproduced"),
+])
+def test_single_axis_status(optimal, status):
+    """Check claim 5: reproduced when the optimal T has the lowest simulated peak."""
+    claim = report.single_axis_claim({**PEAKS, "optimal_t": optimal})
+    assert claim.status == status, optimal
+
+
+@pytest.mark.parametrize("optimal_peaks, status", [
+    ((13.8, 16.2, 51.5), "reproduced (simulation)"),
+    ((13.8, 16.2, 200.0), "partly"),
+    ((100.0, 120.0, 200.0), "not reproduced"),
+])
+def test_axis_group_status(optimal_peaks, status):
+    """Check claim 6: reproduced on every axis, partly on some, not on none."""
+    group = {axis: {**PEAKS, "optimal_t": value}
+             for axis, value in zip(("waist", "horizontal", "vertical"), optimal_peaks, strict=True)}
+    claim = report.axis_group_claim(group, 0.01)
+    assert claim.status == status, optimal_peaks
+    assert claim.result.endswith("Via points met to 0.010 mm.")
+
+
+@pytest.mark.parametrize("cases, failures, status", [
+    (72, 0, "reproduced (simulation)"),
+    (72, 2, "partly"),
+    (72, 72, "not reproduced"),
+    (0, 0, "not reproduced"),
+])
+def test_conclusion_status(cases, failures, status):
+    """Check claim 7: the share of the other moves where the optimal T has the lowest peak."""
+    claim = report.conclusion_claim(cases, failures)
+    assert claim.status == status, (cases, failures)
+    assert f"Holds in {cases - failures} of {cases}" in claim.result
+
+
+@pytest.fixture(scope="module")
+def claims(params):
+    return report.claims(params)
+
+
+def test_report_today(claims):
+    """Check the full report against the statuses the book shows (reference values)."""
+    assert [claim.status for claim in claims] == [
+        "reproduced (linear program)", "corrected", "reproduced (derivation)", "partly",
+        "reproduced (simulation)", "reproduced (simulation)", "partly"]
+    for claim in claims:
+        assert claim.status in report.STATUSES, claim
+        assert claim.row == (claim.claim, claim.evidence, claim.result, claim.status, claim.note)
+        assert len(claim.row) == len(report.HEADER)
+    assert "(0 below)" in claims[0].result and "velocity terms reach 5.6 %" in claims[3].result
+    assert "Holds in 70 of 72" in claims[6].result
+
+
+def test_report_numbers_come_from_the_studies(claims, params):
+    """Check the printed-procedure and Fig. 8 numbers against the studies run independently."""
+    study = paper.compare_with_corrected()
+    assert f"On {study.n} random moves it returns a correct profile for {study.printed_correct} of the " \
+           f"{study.feasible}" in claims[1].result
+    peaks = experiments.single_axis(params).peak_torque_pct()
+    assert claims[4].result == "Simulated peaks: " + ", ".join(f"{k} {v:.1f} %" for k, v in peaks.items()) + "."
