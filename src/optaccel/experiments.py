@@ -1,4 +1,4 @@
-# experiments.py - the paper's experiments of Sec. 3 (Figs. 8-12) on the simulated robot, and beyond
+# experiments.py - the paper's experiments of Sec. 3 (Figs. 8-12) on the simulated robot
 """The experiments of Sec. 3, run on the robot model and its simulated drives.
 
 * :func:`single_axis` -- Fig. 8: the horizontal axis alone, one absolute
@@ -6,8 +6,10 @@
   the optimal T curve.
 * :func:`gate_move` -- Figs. 9-12: the gate-shaped pick-and-place move
   through the four points of Sec. 3.3 in 8 s, all axes together.
-* :func:`metrics` -- beyond the paper: RMS torque, energy, tracking error
-  and jerk of every profile.
+
+What each profile costs besides its torque peak is in
+:mod:`optaccel.tradeoffs`, how the conclusion depends on the model and the
+move in :mod:`optaccel.sensitivity` (their names stay importable here).
 
 **Limits** of each joint (:func:`axis_limits`), which the paper does not
 give: ``vmax`` is the motor's rated speed at the joint; ``amax`` the
@@ -46,6 +48,7 @@ Every result is a frozen dataclass; nothing here draws
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -74,14 +77,12 @@ __all__ = [
     "MoveResult",
     "SingleAxisExperiment",
     "GateExperiment",
-    "ProfileMetrics",
     "axis_limits",
     "plan_profile",
     "via_velocities",
     "segment_durations",
     "single_axis",
     "gate_move",
-    "metrics",
 ]
 
 #: The three velocity profiles, as keys of :data:`optaccel.figures.STYLE`.
@@ -145,7 +146,7 @@ def axis_limits(params):
         drive's inertia setting).
     """
     limits = []
-    for axis, tuning in zip(params.axes, drive_tunings(params)):
+    for axis, tuning in zip(params.axes, drive_tunings(params), strict=True):
         ratio = axis.transmission.ratio
         amax = axis.motor.rated_torque_nm / (tuning.inertia_kgm2 * ratio)
         limits.append(AxisLimits(axis.name, vmax=axis.motor.rated_speed_rad_s / ratio, amax=amax,
@@ -229,7 +230,7 @@ class SegmentedProfile:
             mask = index == k
             if mask.any():
                 local = np.clip(t[mask] - starts[k], 0.0, segment.duration)
-                for array, values in zip(out, segment.sample(local)):
+                for array, values in zip(out, segment.sample(local), strict=True):
                     array[mask] = values
         return tuple(out)
 
@@ -270,7 +271,13 @@ class MoveResult:
     responses: dict
 
     def peak_torque_pct(self, axis):
-        """Largest ``|torque %|`` of ``axis`` over the simulation."""
+        """Largest ``|torque %|`` of ``axis`` over the simulation.
+
+        Parameters
+        ----------
+        axis : str
+            A simulated axis.
+        """
         return self.responses[axis].peak_torque_pct
 
 
@@ -288,7 +295,8 @@ def _simulate(params, profiles_by_kind, axes, *, settle_s, substeps, inertia_set
     tunings = drive_tunings(params, inertia_setting=inertia_setting)
     planned = {}
     for kind, profiles in profiles_by_kind.items():
-        q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*(_sample_then_rest(p, time) for p in profiles)))
+        samples = (_sample_then_rest(p, time) for p in profiles)
+        q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*samples, strict=True))
         motor_acceleration = joint_to_motor(params, qdd)[:, columns]
         planned[kind] = (q, joint_to_motor(params, q)[:, columns], motor_acceleration,
                          load_torque(params, q, qd, qdd)[:, columns],
@@ -303,7 +311,7 @@ def _simulate(params, profiles_by_kind, axes, *, settle_s, substeps, inertia_set
     for i, kind in enumerate(kinds):
         mine = responses[i * len(columns):(i + 1) * len(columns)]
         actual = planned[kind][0].copy()
-        for c, response in zip(columns, mine):
+        for c, response in zip(columns, mine, strict=True):
             actual[:, c] = response.motor_position_rad / ratios[c]
         results[kind] = MoveResult(kind=kind, time_s=time, joint_profiles=tuple(profiles_by_kind[kind]),
                                    planned_joints=planned[kind][0], actual_joints=actual,
@@ -453,8 +461,8 @@ def segment_durations(joint_points, limits, total_s):
     """
     points = np.asarray(joint_points, dtype=float)
     shortest = np.array([max(min_time(a, b, vmax=lim.vmax, amax=lim.amax)
-                             for a, b, lim in zip(start, end, limits))
-                         for start, end in zip(points[:-1], points[1:])])
+                             for a, b, lim in zip(start, end, limits, strict=True))
+                         for start, end in itertools.pairwise(points)])
     if total_s < shortest.sum():
         raise ValueError(f"the path needs at least {shortest.sum():.6g} s, got total_s = {total_s!r}")
     return total_s * shortest / shortest.sum()
@@ -504,7 +512,13 @@ class GateExperiment:
         return float(max(np.max(e) for e in self.via_point_error_mm.values()))
 
     def peak_torque_pct(self, axis):
-        """Largest ``|torque %|`` of ``axis``, by kind."""
+        """Largest ``|torque %|`` of ``axis``, by kind.
+
+        Parameters
+        ----------
+        axis : str
+            An axis name (:data:`optaccel.parameters.AXES`).
+        """
         return {kind: move.peak_torque_pct(axis) for kind, move in self.moves.items()}
 
 
@@ -566,74 +580,16 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
                           actual_path_m=actual, via_point_error_mm=errors)
 
 
-@dataclass(frozen=True)
-class ProfileMetrics:
-    """Beyond the paper: what each profile costs one axis.
-
-    Attributes
-    ----------
-    kind, axis : str
-    peak_torque_pct, rms_torque_pct : float
-        Largest ``|torque %|`` and its RMS over the simulation [%].
-    energy_j : float
-        Positive mechanical work of the motor [J].
-    peak_tracking_error : float
-        Largest ``|planned - actual|`` joint position [m or rad].
-    peak_jerk : float
-        The profile's largest ``|jerk|`` [m/s^3 or rad/s^3]; infinite for a
-        T curve, whose acceleration jumps.
-    peak_torque_rate_pct_s : float
-        Largest ``|d torque % / dt|`` of the drive [%/s]: the jerk the
-        mechanism actually feels, finite through the loops' bandwidth.
-    """
-
-    kind: str
-    axis: str
-    peak_torque_pct: float
-    rms_torque_pct: float
-    energy_j: float
-    peak_tracking_error: float
-    peak_jerk: float
-    peak_torque_rate_pct_s: float
-
-
-def metrics(experiment, params=None):
-    """RMS torque, energy, tracking error and jerk of each kind and simulated axis.
-
-    Parameters
-    ----------
-    experiment : SingleAxisExperiment or GateExperiment
-    params : RobotParameters, optional
-        The parameters the experiment ran with (for the transmission
-        ratios); default :func:`optaccel.parameters.load_parameters`.
-
-    Returns
-    -------
-    tuple of ProfileMetrics
-        Kinds in the order of :data:`KINDS`, axes in the order simulated.
-    """
-    params = load_parameters() if params is None else params
-    rows = []
-    for kind in KINDS:
-        move = experiment.moves[kind]
-        for name, response in move.responses.items():
-            ratio = params.axis(name).transmission.ratio
-            rows.append(ProfileMetrics(
-                kind=kind, axis=name, peak_torque_pct=response.peak_torque_pct,
-                rms_torque_pct=response.rms_torque_pct, energy_j=response.energy_j,
-                peak_tracking_error=response.peak_tracking_error_rad / ratio,
-                peak_jerk=move.joint_profiles[AXES.index(name)].peak_jerk,
-                peak_torque_rate_pct_s=response.peak_torque_rate_pct_s))
-    return tuple(rows)
-
-
-_MOVED = ("SensitivityCase", "SensitivityStudy", "INERTIA_SETTING", "parameter_sensitivity", "move_sensitivity")
+#: Names that moved to other modules, where they are documented; the old names keep working.
+_MOVED = {name: "sensitivity" for name in ("SensitivityCase", "SensitivityStudy", "INERTIA_SETTING",
+                                            "parameter_sensitivity", "move_sensitivity")}
+_MOVED.update({name: "tradeoffs" for name in ("ProfileMetrics", "metrics")})
 
 
 def __getattr__(name):
-    # The sensitivity studies moved to optaccel.sensitivity; the old names keep working.
+    # imported on first use: optaccel.sensitivity and optaccel.tradeoffs import this module
     if name in _MOVED:
-        from optaccel import sensitivity
+        import importlib
 
-        return getattr(sensitivity, name)
+        return getattr(importlib.import_module(f"optaccel.{_MOVED[name]}"), name)
     raise AttributeError(f"module 'optaccel.experiments' has no attribute {name!r}")
