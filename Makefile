@@ -1,11 +1,11 @@
-# optaccel — the two commands are `make book` and `make test`; both bootstrap .venv from the lock.
+# optaccel — the two commands are `make book` and `make test` (and `make lint`); all bootstrap .venv from the lock.
 SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: book test bench venv lock clean notebooks
+.PHONY: book test bench venv lock clean notebooks lint
 
 venv: $(STAMP)
 
@@ -24,9 +24,20 @@ book: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest tests notebooks --nbval --nbval-current-env
 
-# Re-execute the notebooks in place, refreshing the outputs that nbval compares.
+# Re-execute the notebooks in place, refreshing the outputs that nbval compares, then strip what
+# changes on every run (cell timestamps, random cell ids) so that a notebook's diff shows only its
+# outputs. --keep-count: a fresh run numbers the cells 1, 2, ...; test_book checks every cell ran.
+# A notebook with an NBVAL_IGNORE_OUTPUT cell (timings, 43_speed) keeps its stored placeholder:
+# its numbers are measured when the book is built, and a stored one would go stale.
 notebooks: $(STAMP)
-	cd notebooks && for nb in *.ipynb; do ../$(BIN)/jupyter-execute --inplace "$$nb" || exit 1; done
+	cd notebooks && for nb in *.ipynb; do \
+	  if grep -q '"# NBVAL_IGNORE_OUTPUT' "$$nb"; then echo "$$nb: placeholder kept"; continue; fi; \
+	  ../$(BIN)/jupyter-execute --inplace "$$nb" || exit 1; done
+	$(BIN)/nbstripout --keep-output --keep-count notebooks/*.ipynb
+
+# The lint gate: pyflakes, pycodestyle, import order and bugbear over code, tests and notebooks.
+lint: $(STAMP)
+	$(BIN)/ruff check src tests benchmarks book/_ext notebooks
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_planner.py

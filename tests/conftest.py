@@ -1,19 +1,28 @@
-# conftest.py - shared fixtures: seeded random moves, case-count option, hypothesis profile
-"""Shared test fixtures.
+# conftest.py - shared fixtures: seeded random moves, case-count option, hypothesis profile, headless figures
+"""Shared test fixtures and helpers.
 
 ``--cases N`` scales the random-volume tests (default 200 000 moves for
 the batch invariants); every random generator is seeded, so a failure
-reproduces exactly and prints its input.
+reproduces exactly and prints its input.  Matplotlib draws headless (the
+Agg backend, set here once for every test module), and the autouse
+fixture :func:`mplcleanup` closes every figure a test leaves open.  The
+helpers in ``__all__`` are imported by the test modules
+(``from conftest import row``).
 """
 
 import math
 
+import matplotlib
 import numpy as np
 import pytest
 from hypothesis import settings
 
 from optaccel.parameters import load_parameters
-from optaccel.sampling import random_moves  # noqa: F401  (re-exported for the tests)
+from optaccel.sampling import random_moves
+
+__all__ = ["random_moves", "row", "random_joint_states"]
+
+matplotlib.use("Agg")
 
 settings.register_profile("optaccel", derandomize=True, max_examples=300, deadline=None,
                           print_blob=True)
@@ -30,25 +39,24 @@ def cases(request):
     return request.config.getoption("--cases")
 
 
+@pytest.fixture(autouse=True)
+def mplcleanup():
+    """Close every matplotlib figure a test leaves open (as python-control's ``mplcleanup``)."""
+    yield
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+
+
 @pytest.fixture(scope="session")
 def params():
     """The packaged robot parameters (frozen, so one instance serves every test)."""
     return load_parameters()
 
 
-@pytest.fixture
-def moves():
-    return random_moves
-
-
 def row(move, i):
     """The i-th move of a dict of arrays, as floats (for printing and for plan)."""
     return {k: float(np.asarray(v).reshape(-1)[i]) for k, v in move.items()}
-
-
-@pytest.fixture
-def row_of():
-    return row
 
 
 def random_joint_states(params, rng, n):

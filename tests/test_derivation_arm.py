@@ -95,7 +95,7 @@ def test_parallelogram_and_pins(symbols):
 
 def test_derived_eqs_2_3_equal_the_printed(symbols):
     """Check that eqs. 2-3 from the geometry equal the printed ones, symbolically."""
-    for derived, printed in zip(arm.arm_angles(), arm.arm_angles_printed()):
+    for derived, printed in zip(arm.arm_angles(), arm.arm_angles_printed(), strict=True):
         assert sp.simplify(derived - printed) == 0
 
 

@@ -56,12 +56,12 @@ def excess(move):
 def test_phase_states_integrate_the_accelerations():
     """Check each phase: d(position)/dt = velocity, d(velocity)/dt = a, 0, -a, states continuous."""
     states = P.phase_states()
-    for (position, velocity), acceleration in zip(states, (P.a, 0, -P.a)):
+    for (position, velocity), acceleration in zip(states, (P.a, 0, -P.a), strict=True):
         assert zero(sp.diff(position, P.t) - velocity)
         assert zero(sp.diff(velocity, P.t) - acceleration)
     assert states[0][0].subs(P.t, 0) == P.theta0 and states[0][1].subs(P.t, 0) == P.v0
-    for (earlier, later), switch in zip(((states[0], states[1]), (states[1], states[2])), (P.t1, P.t2)):
-        for x, y in zip(earlier, later):
+    for (earlier, later), switch in zip(((states[0], states[1]), (states[1], states[2])), (P.t1, P.t2), strict=True):
+        for x, y in zip(earlier, later, strict=True):
             assert zero((x - y).subs(P.t, switch))
 
 
@@ -94,7 +94,7 @@ def test_no_cruise_equations_eliminate_to_the_quadratic():
 def test_corrected_eq13_roots_solve_eq10_and_give_plan():
     """Check eq. 13 (denominator 2(vf - v0)): both roots solve eq. 10; one is plan's t1 (1e-7)."""
     plus, minus, a_of_t1 = P.switch_time_roots()
-    leading, k1, k2 = P.switch_time_coefficients()
+    _, k1, k2 = P.switch_time_coefficients()
     for root in (plus, minus):
         written_out = root.subs({P.k1: k1, P.k2: k2})
         assert zero(P.switch_time_quadratic().lhs.subs(P.t1, written_out))
@@ -144,7 +144,7 @@ def test_cruise_conditions_and_solution():
     assert trap.sum() > 1000
     arguments = (P.theta0, P.thetaf, P.tf, P.v0, P.vf, P.vc)
     values = [move[k] for k in ("theta0", "thetaf", "tf", "v0", "vf")] + [result["vc"]]
-    for expression, key in zip(solution.values(), ("t1", "t2", "a")):
+    for expression, key in zip(solution.values(), ("t1", "t2", "a"), strict=True):
         with np.errstate(divide="ignore", invalid="ignore"):
             computed = lambdified(arguments, expression)(*values)
         tolerance = 1e-9 * (np.abs(result["a"]) if key == "a" else move["tf"])
@@ -194,7 +194,7 @@ def test_triangle_quadratic_and_its_admissible_root():
     for root in (plus, minus):
         assert zero(quadratic.lhs.subs(P.X, root))
     assert zero(plus * minus + dv ** 2)
-    a, switch, peak = P.triangle_solution()
+    a, switch, _ = P.triangle_solution()
     positive = sp.Symbol("positive", positive=True)
     # the stable form is the + root for w > 0 (s = 1) and the - root for w < 0 (s = -1)
     assert zero((a * P.tf - plus).subs({P.s: 1, P.w: positive}))
@@ -223,7 +223,7 @@ def test_triangle_solution_matches_solve():
         values = [f(w, move["v0"], move["vf"], move["tf"], s) for f in functions]
     moving = tri & (result["a"] != 0)  # a = 0: constant velocity, t1 undetermined
     for computed, key, scale in zip(values, ("a", "t1", "vc"),
-                                    (np.abs(result["a"]), move["tf"], move["vmax"])):
+                                    (np.abs(result["a"]), move["tf"], move["vmax"]), strict=True):
         bad = moving & ~(np.abs(computed - result[key]) <= 1e-12 * scale + 1e-15)
         assert not bad.any(), f"{key}, failing move: {row(move, np.flatnonzero(bad)[0])}"
 
@@ -292,7 +292,7 @@ def test_cruise_at_limit_is_the_planners_mirrored_form():
     s = np.sign(result["a"])
     arguments = (P.distance, P.tf, P.v0, P.vf, P.vmax, P.s)
     values = (move["thetaf"] - move["theta0"], move["tf"], move["v0"], move["vf"], move["vmax"], s)
-    for expression, key in zip((switch_up, switch_down, acceleration), ("t1", "t2", "a")):
+    for expression, key in zip((switch_up, switch_down, acceleration), ("t1", "t2", "a"), strict=True):
         with np.errstate(divide="ignore", invalid="ignore"):
             computed = lambdified(arguments, expression)(*values)
         tolerance = 1e-10 * (np.abs(result["a"]) if key == "a" else move["tf"])

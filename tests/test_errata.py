@@ -79,7 +79,7 @@ def test_agree_detects_a_changed_formula_and_accepts_a_rearranged_one(number):
     from optaccel.derivation.errata import _comparable, _namespace
 
     derived = derived_equation(number)
-    for i, (text, printed, target) in enumerate(zip(PRINTED[number], _comparable(number), derived)):
+    for i, (text, printed, target) in enumerate(zip(PRINTED[number], _comparable(number), derived, strict=True)):
         if not agree(printed, target):
             assert number == "13" and i < 2, (number, i)
             continue

@@ -9,20 +9,17 @@ the lowest torque peak) is checked at the default parameters and on a
 sample of the sensitivity study.
 """
 
+import itertools
 import math
 
-import matplotlib
+import matplotlib.figure
+import numpy as np
+import pytest
 
-matplotlib.use("Agg")
-
-import matplotlib.figure  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-
-from optaccel import experiments, figures, min_time, plan, sensitivity  # noqa: E402
-from optaccel.experiments import KINDS  # noqa: E402
-from optaccel.kinematics import forward_kinematics  # noqa: E402
-from optaccel.parameters import AXES, load_parameters  # noqa: E402
+from optaccel import experiments, figures, min_time, plan, sensitivity
+from optaccel.experiments import KINDS
+from optaccel.kinematics import forward_kinematics
+from optaccel.parameters import AXES, load_parameters
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +36,7 @@ def test_limits_follow_the_motors(params):
     """Check vmax = rated speed / ratio and amax = rated torque / (J_setting ratio) per axis."""
     from optaccel.servo import drive_tunings
 
-    for limits, axis, tuning in zip(experiments.axis_limits(params), params.axes, drive_tunings(params)):
+    for limits, axis, tuning in zip(experiments.axis_limits(params), params.axes, drive_tunings(params), strict=True):
         ratio = axis.transmission.ratio
         assert limits.vmax == pytest.approx(axis.motor.rated_speed_rad_s / ratio, rel=1e-12)
         assert limits.amax * tuning.inertia_kgm2 * ratio == pytest.approx(axis.motor.rated_torque_nm,
@@ -105,8 +102,8 @@ def test_gate_move_timing_and_via_points(params, gate):
     np.testing.assert_allclose(gate.via_velocities, 0.0, atol=0.0)
     limits = experiments.axis_limits(params)
     shortest = [max(min_time(a, b, vmax=lim.vmax, amax=lim.amax)
-                    for a, b, lim in zip(p, q, limits))
-                for p, q in zip(gate.joint_points[:-1], gate.joint_points[1:])]
+                    for a, b, lim in zip(p, q, limits, strict=True))
+                for p, q in itertools.pairwise(gate.joint_points)]
     np.testing.assert_allclose(gate.durations_s / np.sum(gate.durations_s), shortest / np.sum(shortest),
                                rtol=1e-12)
     starts = np.concatenate([[0.0], np.cumsum(gate.durations_s)])
@@ -133,7 +130,7 @@ def test_gate_peaks_finite_and_via_error_small(gate):
         peaks = gate.peak_torque_pct(experiments.FIGURE_AXES[figure])
         assert all(math.isfinite(v) and 0.0 < v < 300.0 for v in peaks.values()), (figure, peaks)
         assert peaks["optimal_t"] < min(peaks["traditional_t"], peaks["s_curve"]), (figure, peaks)
-    for kind, errors in gate.via_point_error_mm.items():
+    for errors in gate.via_point_error_mm.values():
         assert errors.shape == (4,)
         assert np.all(np.isfinite(errors)) and np.all(errors >= 0.0)
     # the tool stops on each point, so the simulated path passes within a few micrometres
@@ -232,15 +229,10 @@ def test_move_sensitivity_sample(params):
 @pytest.mark.parametrize("name", ["fig8", "fig9", "fig10", "fig11", "fig12"])
 def test_figures_build_headless(name, fig8_result, gate):
     """Check that each figure function returns a Figure with units on its axes."""
-    import matplotlib.pyplot as plt
-
     fig = getattr(figures, name)(fig8_result if name == "fig8" else gate)
-    try:
-        assert isinstance(fig, matplotlib.figure.Figure)
-        ax = fig.axes[0]
-        labels = [ax.get_xlabel(), ax.get_ylabel()] + ([ax.get_zlabel()] if name == "fig9" else [])
-        assert all("[" in label and "]" in label for label in labels), labels
-        lines = {line.get_color(): line for line in ax.get_lines()}
-        assert figures.STYLE["optimal_t"]["color"] in lines  # the optimal curve in red
-    finally:
-        plt.close(fig)
+    assert isinstance(fig, matplotlib.figure.Figure)
+    ax = fig.axes[0]
+    labels = [ax.get_xlabel(), ax.get_ylabel()] + ([ax.get_zlabel()] if name == "fig9" else [])
+    assert all("[" in label and "]" in label for label in labels), labels
+    lines = {line.get_color(): line for line in ax.get_lines()}
+    assert figures.STYLE["optimal_t"]["color"] in lines  # the optimal curve in red

@@ -3,15 +3,10 @@
 
 import re
 
-import matplotlib
+import pytest
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-import pytest  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-
-from optaccel import figures, plan, traditional_t  # noqa: E402
+from optaccel import figures, plan, traditional_t
 
 # diagrams: no data axes to label
 DIAGRAMS = {"fig7"}
@@ -28,22 +23,19 @@ def test_every_paper_figure_from_2_to_7_exists():
 def test_figure_builds_with_units(name):
     """Check the figure is a Figure and every data axis has a label with a unit in brackets."""
     fig = getattr(figures, name)()
-    try:
-        assert isinstance(fig, Figure)
-        if name in DIAGRAMS:
-            return
-        for ax in fig.axes:
-            if not ax.get_visible() or not ax.has_data():
-                continue
-            labels = [ax.get_xlabel(), ax.get_ylabel()] + (
-                [ax.get_zlabel()] if hasattr(ax, "get_zlabel") else [])
-            shared_x = ax.get_shared_x_axes().get_siblings(ax)
-            for i, label in enumerate(labels):
-                if i == 0 and not label and len(shared_x) > 1:
-                    continue  # shared time axis, labelled on the bottom panel
-                assert re.search(r"\[.+\]", label), f"{name}: axis label {label!r} has no unit"
-    finally:
-        plt.close(fig)
+    assert isinstance(fig, Figure)
+    if name in DIAGRAMS:
+        return
+    for ax in fig.axes:
+        if not ax.get_visible() or not ax.has_data():
+            continue
+        labels = [ax.get_xlabel(), ax.get_ylabel()] + (
+            [ax.get_zlabel()] if hasattr(ax, "get_zlabel") else [])
+        shared_x = ax.get_shared_x_axes().get_siblings(ax)
+        for i, label in enumerate(labels):
+            if i == 0 and not label and len(shared_x) > 1:
+                continue  # shared time axis, labelled on the bottom panel
+            assert re.search(r"\[.+\]", label), f"{name}: axis label {label!r} has no unit"
 
 
 def test_optimal_profile_is_red():
@@ -52,4 +44,3 @@ def test_optimal_profile_is_red():
     fig = figures.plot_profiles({"optimal_t": plan(**move), "traditional_t": traditional_t(**move)})
     colors = {line.get_label(): line.get_color() for line in fig.axes[0].get_lines()}
     assert colors[figures.STYLE["optimal_t"]["label"]] == "tab:red"
-    plt.close(fig)

@@ -45,7 +45,7 @@ def plot_profiles(profiles, *, samples=801, units=("rad", "s")):
     for key, profile in profiles.items():
         style = STYLE.get(key, dict(label=key))
         t = np.linspace(0.0, profile.duration, samples)
-        for ax, values in zip(axes, profile.sample(t)):
+        for ax, values in zip(axes, profile.sample(t), strict=True):
             ax.plot(t, values, **style)
     axes[0].set_ylabel(f"position [{length}]")
     axes[1].set_ylabel(f"velocity [{length}/{time}]")
@@ -62,14 +62,14 @@ def _velocity_plane(ax, construction, *, triangle=True, limit=True, quadrilatera
     """Draw the amax triangle B1 B2 B3, the limit L1 and the named points."""
     c = construction
     if triangle:
-        xs, ys = zip(c.B1, c.B2, c.B3)
+        xs, ys = zip(c.B1, c.B2, c.B3, strict=True)
         ax.plot(xs, ys, color="0.45", linestyle=":", linewidth=1.2, label="|a| = amax bounds")
     if limit:
         ax.axhline(c.vmax, color="0.2", linewidth=1.0, linestyle="--")
         ax.annotate("L1: v = vmax", (c.B1[0], c.vmax), textcoords="offset points", xytext=(4, 4),
                     ha="left", fontsize="small")
     if quadrilateral and c.M1 is not None:
-        xs, ys = zip(c.B1, c.M1, c.M2, c.B3)
+        xs, ys = zip(c.B1, c.M1, c.M2, c.B3, strict=True)
         ax.fill(xs, ys, color="tab:orange", alpha=0.15, label="quadrilateral B1 M1 M2 B3")
     points = {"B1": c.B1, "B2": c.B2, "B3": c.B3, "M1": c.M1, "M2": c.M2, "D1": c.D1, "D2": c.D2}
     offsets = {"B1": (-14, -12), "B2": (4, 4), "B3": (4, -12), "M1": (-18, 4), "M2": (4, 4),
@@ -128,7 +128,7 @@ def fig1(params=None, poses=FIG1_POSES):
                      alpha=1.0 if index == len(poses) - 1 else 0.7)
         for k, (start, end, width) in enumerate(links):
             label = (f"tool at x = {pose[0]:.2f} m, z = {pose[2]:+.2f} m" if k == 0 else None)
-            ax.plot(*zip(p[start], p[end]), linewidth=width, solid_capstyle="round", label=label,
+            ax.plot(*zip(p[start], p[end], strict=True), linewidth=width, solid_capstyle="round", label=label,
                     **shade)
         for name, xy in p.items():
             ax.plot(*xy, "o", markersize=4, color="black" if index == len(poses) - 1 else "0.5")
@@ -153,7 +153,9 @@ def fig1(params=None, poses=FIG1_POSES):
 
 
 def fig2(move=None):
-    """Fig. 2: the velocity constraints -- triangle B1 B2 B3 cut by L1 at M1, M2.
+    """Fig. 2: the velocity constraints.
+
+    The triangle B1 B2 B3 cut by L1 at M1, M2.
 
     Parameters
     ----------
@@ -172,7 +174,14 @@ def fig2(move=None):
 
 
 def fig3(move=None):
-    """Fig. 3: Case A -- the no-cruise optimal profile stays below the limit."""
+    """Fig. 3: Case A -- the no-cruise optimal profile stays below the limit.
+
+    Parameters
+    ----------
+    move : dict, optional
+        Keyword arguments of :func:`optaccel.plan`; default
+        :data:`optaccel.construction.CASE_A_MOVE`.
+    """
     from optaccel.construction import CASE_A_MOVE, velocity_construction
 
     construction = velocity_construction(**(move or CASE_A_MOVE))
@@ -185,7 +194,15 @@ def fig3(move=None):
 
 
 def fig4(move=None):
-    """Fig. 4: the optimal-acceleration segment of Case A (t1 = t2), with its acceleration."""
+    """Fig. 4: the optimal-acceleration segment of Case A (t1 = t2).
+
+    With its acceleration below.
+    Parameters
+    ----------
+    move : dict, optional
+        Keyword arguments of :func:`optaccel.plan`; default
+        :data:`optaccel.construction.CASE_A_MOVE`.
+    """
     import matplotlib.pyplot as plt
 
     from optaccel.construction import CASE_A_MOVE, velocity_construction
@@ -209,7 +226,15 @@ def fig4(move=None):
 
 
 def fig5(move=None):
-    """Fig. 5: Case B -- the no-cruise profile of eqs. 9-13 would exceed vmax."""
+    """Fig. 5: Case B -- the no-cruise profile would exceed vmax.
+
+    The profile of eqs. 9-13.
+    Parameters
+    ----------
+    move : dict, optional
+        Keyword arguments of :func:`optaccel.plan`; default
+        :data:`optaccel.construction.CASE_B_MOVE`.
+    """
     from optaccel.construction import CASE_B_MOVE, velocity_construction
 
     construction = velocity_construction(**(move or CASE_B_MOVE))
@@ -223,7 +248,14 @@ def fig5(move=None):
 
 
 def fig6(move=None):
-    """Fig. 6: the optimal curve B1 D1 D2 B3, cruising at the velocity limit."""
+    """Fig. 6: the optimal curve B1 D1 D2 B3, cruising at the velocity limit.
+
+    Parameters
+    ----------
+    move : dict, optional
+        Keyword arguments of :func:`optaccel.plan`; default
+        :data:`optaccel.construction.CASE_B_MOVE`.
+    """
     from optaccel.construction import CASE_B_MOVE, velocity_construction
 
     construction = velocity_construction(**(move or CASE_B_MOVE))
@@ -238,7 +270,7 @@ def fig6(move=None):
 
 
 def fig7():
-    """Fig. 7: the overall control scheme of the palletizing cell, as a block diagram."""
+    """Fig. 7: the control scheme of the palletizing cell, a block diagram."""
     import matplotlib.pyplot as plt
     from matplotlib.patches import FancyBboxPatch
 
@@ -317,7 +349,7 @@ def fig8(experiment=None):
 
 
 def fig9(experiment=None):
-    """Fig. 9: the tool's path in 3-D during the gate move, with its four points.
+    """Fig. 9: the tool's path in 3-D during the gate move, with its points.
 
     Parameters
     ----------
@@ -336,7 +368,9 @@ def fig9(experiment=None):
         ax.plot(x, y, z, **STYLE[kind])
     x, y, z = (experiment.points[:, :3] * 1e3).T
     ax.scatter(x, y, z, color="black", s=14, depthshade=False, label="pick, via and place points")
-    for name, point in zip(("pick", "via 1", "via 2", "place"), experiment.points[:, :3] * 1e3):
+    points = experiment.points[:, :3] * 1e3
+    names = ["pick", *(f"via {i}" for i in range(1, len(points) - 1)), "place"]
+    for name, point in zip(names, points, strict=True):
         ax.text(*point, f" {name}", fontsize="small")
     ax.set_box_aspect((1.0, 1.0, 0.45))
     ax.view_init(elev=22.0, azim=-135.0)
@@ -358,7 +392,7 @@ def _gate_torque(experiment, axis):
 
 
 def fig10(experiment=None):
-    """Fig. 10: torque % of the waist axis during the gate move, three profiles.
+    """Fig. 10: torque % of the waist axis in the gate move, three profiles.
 
     Parameters
     ----------
@@ -369,7 +403,9 @@ def fig10(experiment=None):
 
 
 def fig11(experiment=None):
-    """Fig. 11: torque % of the horizontal axis during the gate move, three profiles.
+    """Fig. 11: torque % of the horizontal axis in the gate move.
+
+    The three profiles.
 
     Parameters
     ----------
@@ -380,7 +416,9 @@ def fig11(experiment=None):
 
 
 def fig12(experiment=None):
-    """Fig. 12: torque % of the vertical axis during the gate move, three profiles.
+    """Fig. 12: torque % of the vertical axis in the gate move.
+
+    The three profiles.
 
     Parameters
     ----------

@@ -294,7 +294,7 @@ def arm_points(params, alpha, beta):
     alpha, beta = np.broadcast_arrays(np.asarray(alpha, dtype=float), np.asarray(beta, dtype=float))
     arm = np.stack([np.sin(alpha), np.cos(alpha)], axis=-1)       # A -> D
     forearm = np.stack([np.cos(beta), -np.sin(beta)], axis=-1)    # B -> C, D -> F
-    za, xc = slider_positions(params, alpha, beta)
+    za, _ = slider_positions(params, alpha, beta)
     a = np.stack([np.zeros_like(za), -za], axis=-1)
     b = a + g.la * arm
     c = b + g.lc * forearm

@@ -48,7 +48,7 @@ def html_table(header, rows, *, caption=None, formats=None, math=()):
         if len(row) != len(header):
             raise ValueError(f"row {row!r} has {len(row)} cells for {len(header)} columns")
         cells = []
-        for column, (value, spec) in enumerate(zip(row, formats)):
+        for column, (value, spec) in enumerate(zip(row, formats, strict=True)):
             text = format(value, spec) if spec and isinstance(value, (int, float)) else str(value)
             if column in math and text:
                 cells.append(f'<td><span class="math notranslate nohighlight">'

@@ -12,7 +12,8 @@ import):
   printed equation 1-15, printed form against derived form.
 
 The numeric code never imports this package: SymPy is needed only to
-derive and to check, not to plan.
+derive and to check, not to plan.  The names below are re-exported from
+the submodules, where they are documented.
 """
 
 from optaccel.derivation.errata import Erratum, errata
@@ -35,3 +36,25 @@ from optaccel.derivation.profile import (
     triangle_quadratic,
     triangle_solution,
 )
+
+__all__ = [
+    "Erratum",
+    "errata",
+    "boundary_conditions",
+    "branch_condition",
+    "cruise_at_limit",
+    "cruise_conditions",
+    "cruise_family",
+    "cruise_solution",
+    "duration_candidates",
+    "equal_velocity_triangle",
+    "mirror_map",
+    "no_cruise_conditions",
+    "phase_states",
+    "sign_rule",
+    "switch_time_coefficients",
+    "switch_time_quadratic",
+    "switch_time_roots",
+    "triangle_quadratic",
+    "triangle_solution",
+]

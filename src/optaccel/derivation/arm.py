@@ -210,7 +210,9 @@ def points():
 
 @lru_cache(maxsize=None)
 def slider_positions():
-    """Sliders of the arm angles: ``(za, xc)`` as a Matrix in ``alpha, beta``.
+    """Sliders of the arm angles: ``(za, xc)`` in ``alpha, beta``.
+
+    A SymPy Matrix.
 
     The horizontal slider's pin C lies on the axis ``z = 0``, and A on the
     vertical axis at depth ``za``: closing the chain A -> B -> C gives
@@ -225,7 +227,7 @@ def slider_positions():
 
 @lru_cache(maxsize=None)
 def arm_angles():
-    """Eqs. 2 and 3 derived from the geometry: ``(beta, alpha)`` in ``za, xc``.
+    """Eqs. 2 and 3 from the geometry: ``(beta, alpha)`` in ``za, xc``.
 
     Derivation: in the right triangle AOC, ``angle ACO = atan(za / xc)``;
     in the triangle ABC the law of cosines gives ``angle ACB`` (opposite
@@ -300,7 +302,9 @@ def pantograph_condition():
 
 @lru_cache(maxsize=None)
 def pantograph_end_point():
-    """F of the sliders under the pantograph condition: ``((1 + lb/la) xc, (lb/la) za)``.
+    """End point F of the sliders under the pantograph condition.
+
+    ``((1 + lb/la) xc, (lb/la) za)``.
 
     With ``ld = lb lc / la``, ``F = C + (lb/la)(C - A)``: F moves as the
     pins' motion scaled by ``1 + lb/la`` horizontally and ``lb/la``
@@ -364,12 +368,15 @@ def potential_energy():
     """Potential energy ``V(q) = g * sum(m z)`` (z up in the arm frame)."""
     s = arm_symbols()
     point_masses, links = _bodies()
-    return s.g * sum(mass * position[1] for mass, position in point_masses + [(l[0], l[1]) for l in links])
+    return s.g * sum(mass * position[1] for mass, position in point_masses + [(link[0], link[1]) for link in links])
 
 
 @lru_cache(maxsize=None)
 def mass_matrix():
-    """``D(q)`` of eq. 4, the Hessian of T in ``qd``: a symmetric 4 x 4 Matrix."""
+    """``D(q)`` of eq. 4, the Hessian of T in ``qd``.
+
+    A symmetric 4 x 4 Matrix.
+    """
     s = arm_symbols()
     return sp.hessian(kinetic_energy(), s.qd).applyfunc(sp.expand)
 
@@ -397,7 +404,10 @@ def gravity_vector():
 
 @lru_cache(maxsize=None)
 def generalized_forces():
-    """``Q = D(q) qdd + h(q, qd) + G(q)`` (eq. 4) in ``q = (theta, alpha, beta, psi)``."""
+    """``Q = D(q) qdd + h(q, qd) + G(q)``, eq. 4.
+
+    In ``q = (theta, alpha, beta, psi)``.
+    """
     s = arm_symbols()
     return mass_matrix() * sp.Matrix(s.qdd) + velocity_terms() + gravity_vector()
 
@@ -442,7 +452,7 @@ def equation_5():
 
     def tidy(entry):
         poly = sp.Poly(sp.expand(entry), *variables)
-        return sp.Add(*(sp.factor_terms(coefficient) * sp.Mul(*(v ** e for v, e in zip(variables, powers)))
+        return sp.Add(*(sp.factor_terms(coefficient) * sp.Mul(*(v ** e for v, e in zip(variables, powers, strict=True)))
                         for powers, coefficient in poly.terms()))
 
     entries = {"D11": matrix[1, 1], "D12": matrix[1, 2], "D22": matrix[2, 2],
@@ -454,7 +464,9 @@ def equation_5():
 
 @lru_cache(maxsize=None)
 def waist_inertia():
-    """Inertia of the turning parts about the waist axis, ``D00 - J_e``, in ``alpha, beta``.
+    """Inertia of the turning parts about the waist axis, ``D00 - J_e``.
+
+    In ``alpha, beta``.
 
     Turntable, carriages, links (their centres' radius and their tilt) and
     the masses at F; without the gripper and payload's inertia about F's
@@ -466,7 +478,9 @@ def waist_inertia():
 
 @lru_cache(maxsize=None)
 def waist_coupling():
-    """The coupling of the waist with the arm (zero in ``D``, present in ``h``).
+    """The coupling of the waist with the arm.
+
+    Zero in ``D``, present in ``h``.
 
     Returns
     -------
@@ -487,7 +501,10 @@ def waist_coupling():
 
 @lru_cache(maxsize=None)
 def arm_angle_jacobian():
-    """Jacobian of eqs. 2-3, ``d(alpha, beta)/d(za, xc)``, a 2 x 2 Matrix in ``za, xc``."""
+    """Jacobian of eqs. 2-3, ``d(alpha, beta)/d(za, xc)``.
+
+    A 2 x 2 Matrix in ``za, xc``.
+    """
     s = arm_symbols()
     beta, alpha = arm_angles()
     return sp.Matrix([alpha, beta]).jacobian(sp.Matrix([s.joints[1], s.joints[2]]))

@@ -200,11 +200,11 @@ def derived_equation(number):
         "8": lambda: p.boundary_conditions()[1:],
         "9": p.no_cruise_conditions,
         "10": lambda: (p.switch_time_quadratic(),),
-        "11": lambda: equations(*zip((p.t1, p.a), p.equal_velocity_triangle())),
-        "12": lambda: equations(*zip((p.k1, p.k2), p.switch_time_coefficients()[1:])),
-        "13": lambda: equations(*zip((p.t1, p.t1, p.a), p.switch_time_roots())),
+        "11": lambda: equations(*zip((p.t1, p.a), p.equal_velocity_triangle(), strict=True)),
+        "12": lambda: equations(*zip((p.k1, p.k2), p.switch_time_coefficients()[1:], strict=True)),
+        "13": lambda: equations(*zip((p.t1, p.t1, p.a), p.switch_time_roots(), strict=True)),
         "14": p.cruise_conditions,
-        "15": lambda: equations(*zip((p.t1, p.t2, p.a), p.cruise_solution())),
+        "15": lambda: equations(*zip((p.t1, p.t2, p.a), p.cruise_solution(), strict=True)),
     }
     return derivations[number]()
 
@@ -302,8 +302,8 @@ def _printed_phase_states_agree():
                (p.theta0 + (p.v0 + p.a * p.t1) * p.t - p.a * p.t1 ** 2 / 2, p.v0 + p.a * p.t1),
                (p.theta0 - p.a * (p.t1 ** 2 + p.t2 ** 2 + p.t ** 2) / 2
                 + (p.v0 + p.a * p.t1 + p.a * p.t2) * p.t, p.v0 + p.a * p.t1 - p.a * (p.t - p.t2))]
-    return all(sp.simplify(x - y) == 0 for pair, derived in zip(printed, p.phase_states())
-               for x, y in zip(pair, derived))
+    return all(sp.simplify(x - y) == 0 for pair, derived in zip(printed, p.phase_states(), strict=True)
+               for x, y in zip(pair, derived, strict=True))
 
 
 @lru_cache(maxsize=None)

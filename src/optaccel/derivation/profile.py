@@ -269,7 +269,7 @@ def cruise_solution():
     (sympy.Expr, sympy.Expr, sympy.Expr)
         ``t1``, ``t2`` and ``a`` in ``theta0, thetaf, tf, v0, vf, vc``.
     """
-    end_position, end_velocity, cruise_velocity = cruise_conditions()
+    end_position, _, cruise_velocity = cruise_conditions()
     inverse = sp.Symbol("inverse_a", real=True)  # 1/a: every condition is linear in it
     linear = {a: 1 / inverse}
     switch_up = _solve_linear(sp.expand(_residual(cruise_velocity).subs(linear) * inverse), t1)
