@@ -84,3 +84,25 @@ def test_each_paper_figure_is_a_named_figure():
                 names.append(figure["name"])
     paper = sorted((n for n in names if re.fullmatch(r"fig-paper-\d+", n)), key=lambda n: int(n[10:]))
     assert paper == [f"fig-paper-{n}" for n in range(1, 13)], paper
+
+
+@pytest.mark.parametrize("path", notebooks(), ids=lambda p: p.name)
+def test_notebook_has_no_run_metadata(path):
+    """Check no cell stores run timestamps (``metadata.execution``): `make notebooks` strips them."""
+    cells = json.loads(path.read_text())["cells"]
+    stamped = [i for i, cell in enumerate(cells) if "execution" in cell.get("metadata", {})]
+    assert not stamped, f"{path.name}: cells {stamped} carry metadata.execution; run nbstripout --keep-output"
+
+
+#: What a cell whose output nbval ignores stores instead of a measurement of one machine.
+PLACEHOLDER = "(placeholder stored in the notebook file: "
+
+
+@pytest.mark.parametrize("path", notebooks(), ids=lambda p: p.name)
+def test_ignored_output_is_a_placeholder(path):
+    """Check a cell marked NBVAL_IGNORE_OUTPUT (timings) stores a placeholder, not a stale number."""
+    for cell in json.loads(path.read_text())["cells"]:
+        if cell["cell_type"] != "code" or not "".join(cell["source"]).startswith("# NBVAL_IGNORE_OUTPUT"):
+            continue
+        texts = ["".join(o.get("text", "")) for o in cell.get("outputs", [])]
+        assert len(texts) == 1 and texts[0].startswith(PLACEHOLDER), (path.name, texts)

@@ -56,7 +56,10 @@ class BenchmarkResult:
 
     @property
     def batch_speedup(self):
-        """Ruckig's time per move over ``plan_batch``'s per segment (target: at least 10)."""
+        """Ruckig's time per move over ``plan_batch``'s per segment.
+
+        The target is at least 10.
+        """
         return self.ruckig_us * 1e3 / self.batch_ns
 
     def table(self):
@@ -83,7 +86,23 @@ def _best_of(repeats, function):
 
 
 def run_benchmark(per_call_moves=20_000, batch_segments=1_000_000, repeats=5, seed=1):
-    """Time the planners and Ruckig on the same moves; returns a :class:`BenchmarkResult`."""
+    """Time the planners and Ruckig on the same moves.
+
+    Parameters
+    ----------
+    per_call_moves : int
+        Moves timed one Python call each, for ``plan`` and Ruckig.
+    batch_segments : int
+        Moves drawn, and planned in one ``plan_batch`` call.
+    repeats : int
+        Each timing is the best of this many runs.
+    seed : int
+        Seed of :func:`optaccel.sampling.random_moves`.
+
+    Returns
+    -------
+    BenchmarkResult
+    """
     from ruckig import InputParameter, Ruckig, RuckigError, Trajectory
 
     batch = random_moves(np.random.default_rng(seed), batch_segments)

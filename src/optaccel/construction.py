@@ -72,10 +72,19 @@ class VelocityConstruction:
 
 
 def velocity_construction(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
-    """The points of Figs. 2-6 for one move (parameters as for :func:`optaccel.plan`).
+    """The points of Figs. 2-6 for one move.
 
     D1 and D2 come from the planner's optimal profile, so the move must be
     feasible (``InfeasibleError`` otherwise).
+
+    Parameters
+    ----------
+    theta0, thetaf, tf, vmax, amax, v0, vf : float
+        The move, as for :func:`optaccel.plan`.
+
+    Returns
+    -------
+    VelocityConstruction
     """
     theta0, thetaf, tf, vmax, amax, v0, vf = _check_move(theta0, thetaf, tf, vmax, amax, v0, vf)
     apex_t = 0.5 * (vf - v0 + amax * tf) / amax

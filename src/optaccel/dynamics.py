@@ -175,7 +175,17 @@ def arm_vertical_inertia(params, q):
 
 
 def transmission_ratios(params):
-    """Motor angle per joint unit of each axis, shape (4,) [rad/rad, rad/m, rad/m, rad/rad]."""
+    """Motor angle per joint unit of each axis.
+
+    Parameters
+    ----------
+    params : RobotParameters
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        [rad/rad, rad/m, rad/m, rad/rad].
+    """
     return np.array([axis.transmission.ratio for axis in params.axes])
 
 
@@ -198,7 +208,7 @@ def joint_to_motor(params, q):
 
 
 def motor_to_joint(params, motor_angles):
-    """Joint positions of motor angles, the inverse of :func:`joint_to_motor`.
+    """Joint positions of motor angles; inverse of :func:`joint_to_motor`.
 
     Parameters
     ----------

@@ -45,7 +45,7 @@ __all__ = [
 
 @dataclass(frozen=True)
 class SensitivityCase:
-    """One variant of the model or the move, and whether the paper's claim holds.
+    """One variant of the model or the move, and whether the claim holds.
 
     Attributes
     ----------
@@ -69,14 +69,20 @@ class SensitivityCase:
 
     @property
     def margin_pct(self):
-        """Lowest other peak minus the optimal T's [percentage points]; NaN if not comparable."""
+        """Lowest other peak minus the optimal T's [percentage points].
+
+        NaN if not comparable.
+        """
         optimal = self.peak_torque_pct.get("optimal_t", math.nan)
         others = [v for k, v in self.peak_torque_pct.items() if k != "optimal_t" and math.isfinite(v)]
         return min(others) - optimal if others and math.isfinite(optimal) else math.nan
 
     @property
     def holds(self):
-        """True if the optimal T has the lowest peak (ties within :data:`TIE_PCT`), None if not comparable."""
+        """True if the optimal T has the lowest peak, None if not comparable.
+
+        Ties within :data:`TIE_PCT` count as the lowest.
+        """
         margin = self.margin_pct
         return None if math.isnan(margin) else bool(margin >= -TIE_PCT)
 
@@ -99,7 +105,10 @@ class SensitivityStudy:
 
     @property
     def skipped(self):
-        """The cases that could not be compared (invalid variant or infeasible profile)."""
+        """The cases that could not be compared.
+
+        An invalid variant, or a profile that is infeasible.
+        """
         return tuple(c for c in self.cases if c.holds is None)
 
 
