@@ -37,4 +37,5 @@ parts:
       - file: notebooks/assumptions
       - file: book/cite
       - file: book/api
+      - file: book/develop
       - file: book/bibliography

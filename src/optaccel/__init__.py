@@ -12,9 +12,32 @@ Public API:
 * :class:`TProfile`, :class:`RampProfile`, :class:`SProfile`, :class:`Profile` -- result objects
   (:mod:`optaccel.profiles`);
 * :mod:`optaccel.paper` -- the procedure exactly as printed.
+
+Modules by role (one concept each; the developer page of the book says
+how to work on them):
+
+* profiles and planner -- :mod:`~optaccel.profiles` (the result objects),
+  :mod:`~optaccel.planner` (the corrected minimum-acceleration planner),
+  :mod:`~optaccel.comparators` (the traditional T and the S curve);
+* the paper -- :mod:`~optaccel.paper` (the procedure as printed, and the
+  printed-vs-corrected study), :mod:`~optaccel.construction` (the velocity
+  plane of Figs. 2-6), :mod:`~optaccel.optimality` (a linear program as an
+  independent check), :mod:`~optaccel.derivation` (SymPy derivations and
+  the errata);
+* the robot -- :mod:`~optaccel.parameters` (the parameter file),
+  :mod:`~optaccel.kinematics`, :mod:`~optaccel.dynamics`,
+  :mod:`~optaccel.servo` (the drives, python-control);
+* studies -- :mod:`~optaccel.experiments` (Figs. 8-12),
+  :mod:`~optaccel.sensitivity`, :mod:`~optaccel.tradeoffs` (costs beyond
+  the torque peak), :mod:`~optaccel.report` (the reproduction report),
+  :mod:`~optaccel.sampling` (seeded random moves),
+  :mod:`~optaccel.benchmark`;
+* output -- :mod:`~optaccel.figures` (one function per paper figure),
+  :mod:`~optaccel.tables` (HTML tables), :mod:`~optaccel.cli` (the
+  ``optaccel`` command).
 """
 
-from optaccel import paper  # noqa: F401  (optaccel.paper.plan_as_printed, as documented)
+from optaccel import paper as paper  # re-exported: optaccel.paper.plan_as_printed, as documented
 from optaccel.comparators import s_curve, time_optimal_s_curve, traditional_t
 from optaccel.planner import BatchPlan, InfeasibleError, feasible_durations, min_time, plan, plan_batch
 from optaccel.profiles import Profile, RampProfile, SProfile, TProfile
