@@ -16,7 +16,7 @@ import matplotlib.figure
 import numpy as np
 import pytest
 
-from optaccel import experiments, figures, min_time, plan, sensitivity
+from optaccel import experiments, figures, min_time, plan, sensitivity, tradeoffs
 from optaccel.experiments import KINDS
 from optaccel.kinematics import forward_kinematics
 from optaccel.parameters import AXES, load_parameters
@@ -177,9 +177,19 @@ def test_segment_durations_reject_a_short_total(params):
         experiments.segment_durations(joints, experiments.axis_limits(params), 0.1)
 
 
+def test_moved_names_still_importable_from_experiments():
+    """Check the names that moved to sensitivity and tradeoffs are the same objects under experiments."""
+    from optaccel.experiments import ProfileMetrics, metrics, move_sensitivity
+
+    assert metrics is tradeoffs.metrics and ProfileMetrics is tradeoffs.ProfileMetrics
+    assert move_sensitivity is sensitivity.move_sensitivity
+    with pytest.raises(AttributeError, match="no attribute 'nothing'"):
+        experiments.nothing  # noqa: B018
+
+
 def test_metrics_beyond_the_paper(fig8_result, params):
     """Check RMS <= peak, energy >= 0, T curves' infinite jerk, the S curve's finite one."""
-    rows = experiments.metrics(fig8_result, params)
+    rows = tradeoffs.metrics(fig8_result, params)
     assert [(r.kind, r.axis) for r in rows] == [(kind, "horizontal") for kind in KINDS]
     limits = fig8_result.limits
     for row in rows:

@@ -197,6 +197,7 @@ def fig4(move=None):
     """Fig. 4: the optimal-acceleration segment of Case A (t1 = t2).
 
     With its acceleration below.
+
     Parameters
     ----------
     move : dict, optional
@@ -229,6 +230,7 @@ def fig5(move=None):
     """Fig. 5: Case B -- the no-cruise profile would exceed vmax.
 
     The profile of eqs. 9-13.
+
     Parameters
     ----------
     move : dict, optional
