@@ -38,7 +38,18 @@ through the points would need infinite joint accelerations at the corners
 (or corner blending, which misses the via points).  For the gate move the
 rule gives zero via velocities everywhere -- each joint rests during a
 neighbouring segment (the sliders while the waist turns, the waist while
-the sliders lift and lower) -- so the tool stops on each via point.
+the sliders lift and lower) -- so the tool stops on each via point.  This
+is ``gate_move(reading="segments")``, the default, and what the book's
+Figs. 9-12 show.
+
+``gate_move(reading="curve")`` reads the command as **one continuous
+curve** instead: the C^2 cubic spline through the four poses in Cartesian
+space (centripetal knots, :func:`optaccel.path.spline_path`), the three
+profiles applied to its arc length with the whole duration, the path
+speed and acceleration limits those that keep every joint within its
+``vmax`` and ``amax`` along the curve (:func:`optaccel.path.path_limits`),
+the same drives and dynamics.  The tool passes the via points without
+stopping.
 
 Every result is a frozen dataclass; nothing here draws
 (:mod:`optaccel.figures` does).
@@ -55,6 +66,7 @@ from optaccel.comparators import s_curve, traditional_t
 from optaccel.dynamics import joint_to_motor, load_torque, reflected_inertia, transmission_ratios
 from optaccel.kinematics import check_strokes, forward_kinematics, inverse_kinematics
 from optaccel.parameters import AXES, load_parameters
+from optaccel.path import PathJointProfile, passing_times, path_limits, spline_path, tool_speed
 from optaccel.planner import InfeasibleError, min_time, plan
 from optaccel.servo import drive_tunings, plant_inertia, simulate_axes
 
@@ -69,6 +81,8 @@ __all__ = [
     "FIG8_DURATION_S",
     "GATE_DURATION_S",
     "TIE_PCT",
+    "READINGS",
+    "CURVE_KNOTS",
     "AxisLimits",
     "SegmentedProfile",
     "MoveResult",
@@ -81,6 +95,7 @@ __all__ = [
     "segment_durations",
     "single_axis",
     "gate_move",
+    "reading_cases",
     "metrics",
 ]
 
@@ -109,6 +124,12 @@ GATE_DURATION_S = 8.0
 
 #: A peak counts as the lowest when within this many percentage points of the lowest (rounding).
 TIE_PCT = 1e-6
+
+#: Readings of the gate move's continuous-curve command (:func:`gate_move`).
+READINGS = ("segments", "curve")
+
+#: Knot spacing of the curve reading: chord-length spacing leaves the vertical stroke on the gate.
+CURVE_KNOTS = "centripetal"
 
 
 @dataclass(frozen=True)
@@ -470,10 +491,13 @@ class GateExperiment:
         Tool poses of the path ``(x, y, z [m], c [rad])``.
     joint_points : ndarray, shape (p, 4)
         Their joint positions.
-    durations_s : ndarray, shape (p - 1,)
-        Segment durations, the same for all profiles [s].
+    durations_s : ndarray, shape (p - 1,) or (1,)
+        Segment durations, the same for all profiles [s]; under the curve
+        reading one entry, the whole move.
     via_velocities : ndarray, shape (p, 4)
-        Joint velocities at the points (:func:`via_velocities`).
+        Joint velocities at the points (:func:`via_velocities`); NaN under
+        the curve reading, where each kind passes the points at its own
+        speed (``via_speed_mm_s``).
     moves : dict of str to MoveResult
         By kind; all four axes simulated.
     commanded_path_m, actual_path_m : dict of str to ndarray, shape (n, 3)
@@ -482,6 +506,20 @@ class GateExperiment:
     via_point_error_mm : dict of str to ndarray, shape (p,)
         By kind, the distance from each point to the nearest sample of the
         simulated path [mm].
+    reading : str
+        One of :data:`READINGS`.
+    via_times_s : dict of str to ndarray, shape (p,)
+        By kind, when the plan passes each point [s].
+    via_speed_mm_s : dict of str to ndarray, shape (p,)
+        By kind, the planned tool speed at each point [mm/s]: zero at the
+        via points of the segment reading (zero via velocities), the path
+        profile's speed under the curve reading.
+    path : SplinePath or None
+        The curve (:func:`optaccel.path.spline_path`); None for segments.
+    path_limits : PathLimits or None
+        Its speed and acceleration limits; None for segments.
+    path_profiles : dict of str to Profile
+        By kind, the arc length [m] against time; empty for segments.
     """
 
     points: np.ndarray
@@ -492,6 +530,12 @@ class GateExperiment:
     commanded_path_m: dict
     actual_path_m: dict
     via_point_error_mm: dict
+    reading: str
+    via_times_s: dict
+    via_speed_mm_s: dict
+    path: object
+    path_limits: object
+    path_profiles: dict
 
     @property
     def duration_s(self):
@@ -509,7 +553,7 @@ class GateExperiment:
 
 
 def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SETTLE_S,
-              substeps=SUBSTEPS, inertia_setting=1.0):
+              substeps=SUBSTEPS, inertia_setting=1.0, reading="segments"):
     """Figs. 9-12: the gate move through the points in ``total_s``.
 
     Parameters
@@ -528,11 +572,17 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
     inertia_setting : float
         The drives' inertia setting relative to the identified one
         (:func:`optaccel.servo.drive_tunings`).
+    reading : {"segments", "curve"}
+        How the continuous-curve command is read (module docstring):
+        rest-to-rest segments in joint space, or one C^2 spline through
+        the points in Cartesian space with each profile on its arc length.
 
     Returns
     -------
     GateExperiment
     """
+    if reading not in READINGS:
+        raise ValueError(f"reading must be one of {READINGS}, got {reading!r}")
     params = load_parameters() if params is None else params
     points = np.array(params.required_points if points is None else points, dtype=float)
     if points.ndim != 2 or points.shape[1] != 4 or len(points) < 2:
@@ -542,6 +592,9 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
     joints[:, 0] = np.unwrap(joints[:, 0])
     joints[:, 3] = points[:, 3] - joints[:, 0]
     limits = axis_limits(params)
+    if reading == "curve":
+        return _gate_curve(params, points, joints, limits, total_s, settle_s=settle_s, substeps=substeps,
+                           inertia_setting=inertia_setting)
     durations = segment_durations(joints, limits, total_s)
     velocities = via_velocities(joints, durations)
     profiles = {}
@@ -552,7 +605,31 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
                              v0=velocities[i, k], vf=velocities[i + 1, k])
                 for i in range(len(durations))))
             for k in range(4))
+    times = np.concatenate(([0.0], np.cumsum(durations)))
+    speed = tool_speed(params, joints, velocities) * 1e3
+    return _gate_experiment(params, points, joints, durations, velocities, profiles, "segments",
+                            {kind: times for kind in KINDS}, {kind: speed for kind in KINDS}, None, None, {},
+                            settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
 
+
+def _gate_curve(params, points, joints, limits, total_s, *, settle_s, substeps, inertia_setting):
+    """The curve reading of :func:`gate_move`: one spline, each profile on its arc length."""
+    path = spline_path(points, knots=CURVE_KNOTS)
+    bounds = path_limits(params, path, limits)
+    along = AxisLimits("path", vmax=bounds.vmax, amax=bounds.amax, jmax=bounds.amax / JERK_TIME_S)
+    path_profiles = {kind: plan_profile(kind, 0.0, path.length_m, total_s, along) for kind in KINDS}
+    profiles = {kind: tuple(PathJointProfile(params, path, profile, k) for k in range(4))
+                for kind, profile in path_profiles.items()}
+    times = {kind: passing_times(profile, path.point_arc_length_m) for kind, profile in path_profiles.items()}
+    speed = {kind: path_profiles[kind].sample(times[kind])[1] * 1e3 for kind in KINDS}
+    return _gate_experiment(params, points, joints, np.array([float(total_s)]), np.full_like(joints, np.nan),
+                            profiles, "curve", times, speed, path, bounds, path_profiles,
+                            settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+
+
+def _gate_experiment(params, points, joints, durations, velocities, profiles, reading, via_times, via_speed,
+                     path, bounds, path_profiles, *, settle_s, substeps, inertia_setting):
+    """Simulate the gate move's profiles and collect the :class:`GateExperiment`."""
     moves = _simulate(params, profiles, AXES, settle_s=settle_s, substeps=substeps,
                       inertia_setting=inertia_setting)
     commanded, actual, errors = {}, {}, {}
@@ -563,7 +640,32 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
         errors[kind] = distance.min(axis=1) * 1e3
     return GateExperiment(points=points, joint_points=joints, durations_s=durations,
                           via_velocities=velocities, moves=moves, commanded_path_m=commanded,
-                          actual_path_m=actual, via_point_error_mm=errors)
+                          actual_path_m=actual, via_point_error_mm=errors, reading=reading,
+                          via_times_s=via_times, via_speed_mm_s=via_speed, path=path, path_limits=bounds,
+                          path_profiles=path_profiles)
+
+
+def reading_cases(gates):
+    """The axis-group claim (Figs. 10-12) under each reading of the gate move.
+
+    Parameters
+    ----------
+    gates : sequence of GateExperiment
+        For example ``[gate_move(), gate_move(reading="curve")]``.
+
+    Returns
+    -------
+    tuple of optaccel.sensitivity.SensitivityCase
+        One per experiment and figure (``fig10`` waist, ``fig11``
+        horizontal, ``fig12`` vertical), labelled ``"reading=<reading>"``:
+        the three peaks [% of rated], and ``holds`` -- whether the optimal
+        T's is the lowest (ties within :data:`TIE_PCT`).
+    """
+    from optaccel.sensitivity import SensitivityCase
+
+    return tuple(SensitivityCase(label=f"reading={gate.reading}", figure=figure, axis=axis,
+                                 peak_torque_pct=gate.peak_torque_pct(axis))
+                 for gate in gates for figure, axis in FIGURE_AXES.items() if figure != "fig8")
 
 
 @dataclass(frozen=True)
