@@ -11,6 +11,8 @@ Public API:
   (:mod:`optaccel.comparators`);
 * :class:`TProfile`, :class:`RampProfile`, :class:`SProfile`, :class:`Profile` -- result objects
   (:mod:`optaccel.profiles`);
+* :func:`plan_axes` -- several axes to one duration, time or phase
+  synchronised (:mod:`optaccel.synchronization`);
 * :mod:`optaccel.paper` -- the procedure exactly as printed.
 """
 
@@ -18,6 +20,7 @@ from optaccel import paper  # noqa: F401  (optaccel.paper.plan_as_printed, as do
 from optaccel.comparators import s_curve, time_optimal_s_curve, traditional_t
 from optaccel.planner import BatchPlan, InfeasibleError, feasible_durations, min_time, plan, plan_batch
 from optaccel.profiles import Profile, RampProfile, SProfile, TProfile
+from optaccel.synchronization import plan_axes
 
 __version__ = "0.1.0"
 
@@ -35,4 +38,5 @@ __all__ = [
     "TProfile",
     "RampProfile",
     "SProfile",
+    "plan_axes",
 ]

@@ -14,8 +14,9 @@ synchronisation rule.  :func:`plan_axes` offers two:
   the tightest of the axes', ``min_k vmax[k] / |D[k]|`` and ``min_k
   amax[k] / |D[k]|``: the smallest shared acceleration that keeps every
   axis within its limits.  Boundary velocities must be collinear with
-  the displacement (``v0 = s0 * D`` for one ``s0``, likewise ``vf``),
-  else a ``ValueError`` says which axis breaks it.
+  the displacement (``v0 = s0 * D`` for one ``s0``, likewise ``vf``; the
+  axis with the largest ``|D|`` sets ``s0``), else a ``ValueError`` says
+  which axis breaks it.
 
 Rest to rest, in the paper's Case A (every axis's triangle stays below its
 ``vmax``), the two coincide: each minimum-acceleration profile is the
@@ -114,7 +115,8 @@ def _normalised_move(rows):
     boundary = []
     for column, name in ((5, "v0"), (6, "vf")):
         velocities = np.array([row[column] for row in rows])
-        ratio = float(velocities[moving] @ distances / (distances @ distances))
+        largest = int(np.argmax(np.abs(distances)))  # the axis of largest move sets the ratio
+        ratio = float(velocities[moving[largest]] / distances[largest])
         for k, row in enumerate(rows):
             expected = ratio * (row[1] - row[0])
             if abs(row[column] - expected) > COLLINEAR_RTOL * row[3]:
@@ -242,12 +244,17 @@ def _plan_phase(rows, tf):
     try:
         shape = plan(0.0, 1.0, tf, **limits)
     except InfeasibleError as error:
-        axis = speed_axis if error.limit == "velocity" else accel_axis
+        if error.limit == "velocity":
+            who = f"axis {speed_axis} limits the shared profile (velocity limit)"
+        else:
+            who = f"axis {accel_axis} limits the shared profile (acceleration limit)"
+            if plan(0.0, 1.0, tf, **(limits | dict(amax=1e300))).case == "trapezoid":
+                who += f", cruising at axis {speed_axis}'s velocity limit"
         intervals = feasible_durations(0.0, 1.0, **limits)
         following = next(lo if lo > tf else tf for lo, hi in intervals if hi >= tf)
         raise InfeasibleError(
-            f"strategy 'phase' infeasible in tf = {tf:.10g} s: axis {axis} limits the shared profile "
-            f"({error.limit} limit); the shortest phase-synchronised tf is {intervals[0][0]:.9g} s",
+            f"strategy 'phase' infeasible in tf = {tf:.10g} s: {who}; the shortest phase-synchronised "
+            f"tf is {intervals[0][0]:.9g} s",
             limit=error.limit, min_time=intervals[0][0], next_time=following) from None
     profiles = []
     for theta0, thetaf, _, _, _, _, _ in rows:
