@@ -621,7 +621,7 @@ def _gate_curve(params, points, joints, limits, total_s, *, settle_s, substeps, 
     profiles = {kind: tuple(PathJointProfile(params, path, profile, k) for k in range(4))
                 for kind, profile in path_profiles.items()}
     times = {kind: passing_times(profile, path.point_arc_length_m) for kind, profile in path_profiles.items()}
-    speed = {kind: path_profiles[kind].sample(times[kind])[1] * 1e3 for kind in KINDS}
+    speed = {kind: np.abs(path_profiles[kind].sample(times[kind])[1]) * 1e3 for kind in KINDS}
     return _gate_experiment(params, points, joints, np.array([float(total_s)]), np.full_like(joints, np.nan),
                             profiles, "curve", times, speed, path, bounds, path_profiles,
                             settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)

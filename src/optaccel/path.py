@@ -376,10 +376,13 @@ def passing_times(profile, positions):
     ndarray
         The first time each position is reached [s], by bisection to the
         resolution of double precision; exactly 0 and the duration at the
-        profile's start and end position.
+        profile's start and end position (within ``1e-12`` of the
+        distance, the rounding of a sampled end position).
     """
     positions = np.asarray(positions, dtype=float)
     start, end = profile.sample(np.array([0.0, profile.duration]))[0]
+    slack = 1e-12 * abs(end - start)
+    start, end = start + slack, end - slack
     low, high = np.zeros_like(positions), np.full_like(positions, profile.duration)
     for _ in range(80):
         middle = 0.5 * (low + high)
