@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["STYLE", "FIG1_POSES", "plot_profiles", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7",
-           "fig8", "fig9", "fig10", "fig11", "fig12"]
+           "fig8", "fig9", "fig10", "fig11", "fig12", "gate_paths", "gate_reading_torques"]
 
 #: Colour and line style per profile kind; the optimal profile is red as in the paper.
 STYLE = {
@@ -388,3 +388,61 @@ def fig12(experiment=None):
         Default :func:`optaccel.experiments.gate_move` ``()``.
     """
     return _gate_torque(experiment, "vertical")
+
+
+def gate_paths(experiments):
+    """The tool's planned path in 3-D under each reading of the gate move.
+
+    Parameters
+    ----------
+    experiments : sequence of optaccel.experiments.GateExperiment
+        For example the segment and the curve reading.
+    """
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(7.0, 5.6), layout="constrained")
+    ax = fig.add_subplot(projection="3d")
+    for experiment, line in zip(experiments, ("-", "--", ":", "-."), strict=False):
+        x, y, z = (experiment.commanded_path_m["optimal_t"] * 1e3).T
+        ax.plot(x, y, z, linestyle=line, label=f"{experiment.reading} (optimal T)")
+    x, y, z = (experiments[0].points[:, :3] * 1e3).T
+    ax.scatter(x, y, z, color="black", s=14, depthshade=False, label="pick, via and place points")
+    ax.set_box_aspect((1.0, 1.0, 0.45))
+    ax.view_init(elev=22.0, azim=-135.0)
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_zlabel("z [mm]")
+    ax.set_title("gate move: the tool's planned path under each reading", fontsize="medium")
+    ax.legend(loc="upper left", fontsize="small")
+    return fig
+
+
+def gate_reading_torques(experiments):
+    """Torque % of the axes of Figs. 10-12, one column per reading.
+
+    Parameters
+    ----------
+    experiments : sequence of optaccel.experiments.GateExperiment
+        For example the segment and the curve reading.
+    """
+    import matplotlib.pyplot as plt
+
+    from optaccel.experiments import FIGURE_AXES
+
+    axes_shown = [(figure, axis) for figure, axis in FIGURE_AXES.items() if figure != "fig8"]
+    fig, grid = plt.subplots(len(axes_shown), len(experiments), figsize=(7.0, 7.5), sharex=True, sharey="row",
+                             squeeze=False, layout="constrained")
+    for column, experiment in enumerate(experiments):
+        for row, (figure, axis) in enumerate(axes_shown):
+            ax = grid[row, column]
+            for kind, move in experiment.moves.items():
+                response = move.responses[axis]
+                ax.plot(response.time_s, response.torque_pct, linewidth=1.0, **STYLE[kind])
+            ax.axhline(0.0, color="0.6", linewidth=0.8)
+            ax.grid(True, alpha=0.3)
+            ax.set_title(f"{axis} ({figure}), {experiment.reading}", fontsize="small")
+            if column == 0:
+                ax.set_ylabel("torque [% of rated]")
+        grid[-1, column].set_xlabel("time [s]")
+    grid[0, 0].legend(loc="best", fontsize="x-small")
+    return fig

@@ -49,8 +49,12 @@ __all__ = [
     "plan_axes",
     "common_duration",
     "shape_deviation",
+    "case_a_duration",
     "SynchronisationComparison",
     "compare_synchronisation",
+    "random_joint_moves",
+    "SynchronisationStudy",
+    "synchronisation_study",
 ]
 
 #: The synchronisation rules of :func:`plan_axes`.
@@ -294,6 +298,30 @@ def shape_deviation(profiles, theta0, thetaf, *, samples=801):
     return float(np.max(shapes.max(axis=0) - shapes.min(axis=0)))
 
 
+def case_a_duration(theta0, thetaf, *, vmax):
+    """Shortest tf from which every rest-to-rest axis is a triangle.
+
+    Parameters
+    ----------
+    theta0, thetaf : sequence of float
+        Start and end position of each axis.
+    vmax : sequence of float
+        Each axis's velocity limit, > 0.
+
+    Returns
+    -------
+    float
+        ``max_k 2 |D_k| / vmax_k`` [s]: from this duration on (and where
+        the accelerations are feasible) each axis's minimum-acceleration
+        profile is the triangle ``a = 4 D / tf**2`` peaking at ``2 D / tf
+        <= vmax`` -- the paper's Case A -- so time synchronisation gives
+        every axis the same normalised shape; below it the axis that sets
+        it cruises at ``vmax`` and its shape differs.
+    """
+    rows = _check_axes(theta0, thetaf, None, vmax, [1.0] * len(vmax), None, None)
+    return max(2.0 * abs(row[1] - row[0]) / row[3] for row in rows)
+
+
 @dataclass(frozen=True)
 class SynchronisationComparison:
     """One joint move of the robot under several synchronisation rules.
@@ -418,3 +446,131 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
     return SynchronisationComparison(strategies=COMPARED, theta0=theta0, thetaf=thetaf, tf=float(tf),
                                      peak_acceleration=np.array(accel), peak_torque_pct=np.array(torque),
                                      shape_deviation=np.array(deviation))
+
+
+def random_joint_moves(params, rng, count):
+    """Seeded random rest-to-rest joint moves of the robot within its strokes.
+
+    Parameters
+    ----------
+    params : RobotParameters
+    rng : numpy.random.Generator
+        Seeded source of randomness.
+    count : int
+        Number of moves.
+
+    Returns
+    -------
+    theta0, thetaf : ndarray, shape (count, 4)
+        Start and end joints, each uniform over the strokes (the rotary
+        joints' limited to ``[-pi, pi]``).
+    """
+    low = np.array([max(axis.stroke_min, -math.pi) for axis in params.axes])
+    high = np.array([min(axis.stroke_max, math.pi) for axis in params.axes])
+    return rng.uniform(low, high, (count, 4)), rng.uniform(low, high, (count, 4))
+
+
+@dataclass(frozen=True)
+class SynchronisationStudy:
+    """Many joint moves compared under each synchronisation rule.
+
+    Attributes
+    ----------
+    comparisons : tuple of SynchronisationComparison
+    """
+
+    comparisons: tuple
+
+    @property
+    def strategies(self):
+        """Row labels, :data:`COMPARED`."""
+        return COMPARED
+
+    def _stack(self, name):
+        return np.array([getattr(c, name) for c in self.comparisons])
+
+    def lowest_fraction(self, quantity="peak_torque_pct"):
+        """Share of the moves where each rule has an axis's lowest peak.
+
+        Parameters
+        ----------
+        quantity : {"peak_torque_pct", "peak_acceleration"}
+            Which peak.
+
+        Returns
+        -------
+        ndarray, shape (4 strategies, 4 axes)
+            Ties count for every rule within ``1e-9`` relative (plus
+            :data:`optaccel.experiments.TIE_PCT` for torque).
+        """
+        from optaccel.experiments import TIE_PCT
+
+        values = self._stack(quantity)
+        lowest = values.min(axis=1, keepdims=True)
+        slack = 1e-9 * np.abs(lowest) + (TIE_PCT if quantity == "peak_torque_pct" else 0.0)
+        return np.mean(values <= lowest + slack, axis=0)
+
+    def median_ratio(self, quantity="peak_torque_pct"):
+        """Median over the moves of each rule's peak over time synchronisation's.
+
+        Parameters
+        ----------
+        quantity : {"peak_torque_pct", "peak_acceleration"}
+            Which peak.
+
+        Returns
+        -------
+        ndarray, shape (4 strategies, 4 axes)
+        """
+        values = self._stack(quantity)
+        return np.median(values / values[:, :1, :], axis=0)
+
+    def straight_fraction(self, tolerance=1e-9):
+        """Share of the moves each rule makes on a straight joint path.
+
+        Parameters
+        ----------
+        tolerance : float
+            Largest :func:`shape_deviation` that counts as straight.
+
+        Returns
+        -------
+        ndarray, shape (4 strategies,)
+        """
+        return np.mean(self._stack("shape_deviation") <= tolerance, axis=0)
+
+
+def synchronisation_study(count, *, seed=0, params=None, slack=(1.0, 2.0), samples=401):
+    """Seeded random joint moves of the robot under each synchronisation rule.
+
+    Parameters
+    ----------
+    count : int
+        Number of moves (:func:`random_joint_moves`).
+    seed : int
+        Seed of :func:`numpy.random.default_rng`.
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    slack : (float, float)
+        Each move's duration is the phase rule's :func:`common_duration`
+        times a factor uniform on this range.
+    samples : int
+        Sample times per move for the torque.
+
+    Returns
+    -------
+    SynchronisationStudy
+    """
+    from optaccel.experiments import axis_limits
+    from optaccel.parameters import load_parameters
+
+    params = load_parameters() if params is None else params
+    limits = axis_limits(params)
+    bounds = dict(vmax=[lim.vmax for lim in limits], amax=[lim.amax for lim in limits])
+    rng = np.random.default_rng(seed)
+    starts, ends = random_joint_moves(params, rng, count)
+    factors = rng.uniform(*slack, count)
+    return SynchronisationStudy(tuple(
+        compare_synchronisation(a, b, factor * common_duration(a, b, **bounds, strategy="phase"),
+                                params=params, limits=limits, samples=samples)
+        for a, b, factor in zip(starts, ends, factors, strict=True)))
