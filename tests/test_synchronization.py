@@ -7,7 +7,13 @@ import pytest
 from optaccel import InfeasibleError, min_time, plan, plan_axes
 from optaccel.experiments import axis_limits, gate_move
 from optaccel.sampling import random_moves
-from optaccel.synchronization import common_duration, compare_synchronisation, shape_deviation
+from optaccel.synchronization import (
+    case_a_duration,
+    common_duration,
+    compare_synchronisation,
+    shape_deviation,
+    synchronisation_study,
+)
 
 THREE = dict(theta0=[0.0, 0.0, 0.0], thetaf=[1.0, 0.5, -0.2], vmax=[1.0, 1.0, 1.0], amax=[2.0, 2.0, 2.0])
 
@@ -202,3 +208,20 @@ def test_comparison_default_duration(params, gate_segment):
     assert comparison.tf == common_duration(theta0, thetaf, **bounds, strategy="phase")
     with pytest.raises(InfeasibleError):
         plan_axes(theta0, thetaf, **bounds, tf=comparison.tf * (1 - 1e-9), strategy="phase")
+
+
+def test_study_time_has_the_least_acceleration(params):
+    """Check on 30 seeded random robot moves: time synchronisation has every axis's least peak acceleration."""
+    study = synchronisation_study(30, seed=5, params=params, samples=51)
+    np.testing.assert_array_equal(study.lowest_fraction("peak_acceleration")[0], 1.0)
+    assert np.all(study.ratio_quantile("peak_acceleration", 0.0) >= 1.0 - 1e-12)
+    limits = axis_limits(params)
+    for comparison in study.comparisons:
+        assert np.all(comparison.peak_velocity <= np.array([lim.vmax for lim in limits]) * (1 + 1e-9)), comparison
+        time = plan_axes(comparison.theta0, comparison.thetaf, tf=comparison.tf, vmax=[lim.vmax for lim in limits],
+                         amax=[lim.amax for lim in limits])
+        np.testing.assert_array_equal(comparison.peak_velocity[0], [p.peak_velocity for p in time])
+    # Case A moves (every axis a triangle) are the ones time synchronisation makes straight
+    straight = [c.shape_deviation[0] < 1e-9 for c in study.comparisons]
+    case_a = [c.tf >= case_a_duration(c.theta0, c.thetaf, vmax=[lim.vmax for lim in limits]) for c in study.comparisons]
+    assert straight == case_a

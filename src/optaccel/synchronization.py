@@ -334,6 +334,8 @@ class SynchronisationComparison:
         Start and end joints [rad, m, m, rad].
     tf : float
         The common duration [s].
+    peak_velocity : ndarray, shape (4 strategies, 4 axes)
+        Largest ``|joint velocity|`` [rad/s or m/s].
     peak_acceleration : ndarray, shape (4 strategies, 4 axes)
         Largest ``|joint acceleration|`` [rad/s^2 or m/s^2].
     peak_torque_pct : ndarray, shape (4 strategies, 4 axes)
@@ -348,6 +350,7 @@ class SynchronisationComparison:
     theta0: np.ndarray
     thetaf: np.ndarray
     tf: float
+    peak_velocity: np.ndarray
     peak_acceleration: np.ndarray
     peak_torque_pct: np.ndarray
     shape_deviation: np.ndarray
@@ -384,7 +387,9 @@ class _RuckigAxis:
         self._trajectory, self._k = trajectory, k
         self.duration = trajectory.duration
         profile = trajectory.profiles[0][k]
-        # a holds the acceleration at each phase's start (one entry more than t)
+        # a and v hold the state at each phase's start (one entry more than t);
+        # with infinite jerk the velocity is extreme at a phase boundary
+        self.peak_velocity = max(abs(v) for v in profile.v)
         self.peak_acceleration = max((abs(a) for a, t in zip(profile.a, profile.t, strict=False) if t > 0.0),
                                      default=0.0)
 
@@ -436,15 +441,17 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
         plans[f"ruckig_{name.lower()}"] = _ruckig_profiles(theta0, thetaf, tf, vmax, amax, name)
     rated = np.array([axis.motor.rated_torque_nm for axis in params.axes])
     t = np.linspace(0.0, tf, int(samples))
-    accel, torque, deviation = [], [], []
+    speed, accel, torque, deviation = [], [], [], []
     for strategy in COMPARED:
         profiles = plans[strategy]
         q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*(p.sample(t) for p in profiles), strict=True))
+        speed.append([p.peak_velocity for p in profiles])
         accel.append([p.peak_acceleration for p in profiles])
         torque.append(np.max(np.abs(inverse_dynamics(params, q, qd, qdd)), axis=0) / rated * 100.0)
         deviation.append(shape_deviation(profiles, theta0, thetaf, samples=samples))
     return SynchronisationComparison(strategies=COMPARED, theta0=theta0, thetaf=thetaf, tf=float(tf),
-                                     peak_acceleration=np.array(accel), peak_torque_pct=np.array(torque),
+                                     peak_velocity=np.array(speed), peak_acceleration=np.array(accel),
+                                     peak_torque_pct=np.array(torque),
                                      shape_deviation=np.array(deviation))
 
 
@@ -494,7 +501,7 @@ class SynchronisationStudy:
 
         Parameters
         ----------
-        quantity : {"peak_torque_pct", "peak_acceleration"}
+        quantity : {"peak_torque_pct", "peak_acceleration", "peak_velocity"}
             Which peak.
 
         Returns
@@ -510,20 +517,22 @@ class SynchronisationStudy:
         slack = 1e-9 * np.abs(lowest) + (TIE_PCT if quantity == "peak_torque_pct" else 0.0)
         return np.mean(values <= lowest + slack, axis=0)
 
-    def median_ratio(self, quantity="peak_torque_pct"):
-        """Median over the moves of each rule's peak over time synchronisation's.
+    def ratio_quantile(self, quantity="peak_torque_pct", q=0.5):
+        """Quantile over the moves of each rule's peak over time synchronisation's.
 
         Parameters
         ----------
-        quantity : {"peak_torque_pct", "peak_acceleration"}
+        quantity : {"peak_torque_pct", "peak_acceleration", "peak_velocity"}
             Which peak.
+        q : float
+            The quantile, 0 the smallest ratio, 0.5 the median, 1 the largest.
 
         Returns
         -------
         ndarray, shape (4 strategies, 4 axes)
         """
         values = self._stack(quantity)
-        return np.median(values / values[:, :1, :], axis=0)
+        return np.quantile(values / values[:, :1, :], q, axis=0)
 
     def straight_fraction(self, tolerance=1e-9):
         """Share of the moves each rule makes on a straight joint path.
