@@ -646,7 +646,7 @@ def _gate_experiment(params, points, joints, durations, velocities, profiles, re
 
 
 def reading_cases(gates):
-    """The axis-group claim (Figs. 10-12) under each reading of the gate move.
+    """The axis-group claim (Figs. 10-12) under each gate-move reading.
 
     Parameters
     ----------

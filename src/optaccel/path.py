@@ -203,7 +203,7 @@ def spline_path(points, *, knots="centripetal"):
 
 @dataclass(frozen=True)
 class PathLimits:
-    """Path speed and acceleration limits that keep every joint in its limits.
+    """Path speed and acceleration that keep every joint in its limits.
 
     Attributes
     ----------
@@ -310,7 +310,18 @@ class PathJointProfile:
         return self.profile.duration
 
     def sample(self, t):
-        """Joint position, velocity and acceleration at times ``t`` [s]."""
+        """Joint position, velocity and acceleration at times ``t``.
+
+        Parameters
+        ----------
+        t : array_like
+            Times in ``[0, duration]`` [s].
+
+        Returns
+        -------
+        position, velocity, acceleration : ndarray
+            Each of the shape of ``t``.
+        """
         s, speed, acceleration = self.profile.sample(t)
         q, qd, qdd = self.path.joints(self.params, s, speed, acceleration)
         return q[..., self.axis], qd[..., self.axis], qdd[..., self.axis]
@@ -331,7 +342,11 @@ class PathJointProfile:
 
     @property
     def peak_jerk(self):
-        """Largest ``|jerk|``: infinite under a T path profile, else by finite differences."""
+        """Largest ``|jerk|``: infinite under a T path profile.
+
+        Under an S curve on the path, the largest finite difference of the
+        acceleration on the sample grid.
+        """
         t, (position, _, acceleration) = self._grid()
         if np.ptp(position) == 0.0:
             return 0.0

@@ -356,7 +356,13 @@ class SynchronisationComparison:
     shape_deviation: np.ndarray
 
     def row(self, strategy):
-        """Index of ``strategy`` in the arrays' first axis."""
+        """Index of ``strategy`` in the arrays' first axis.
+
+        Parameters
+        ----------
+        strategy : str
+            One of :data:`COMPARED`.
+        """
         return self.strategies.index(strategy)
 
 
@@ -456,7 +462,7 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
 
 
 def random_joint_moves(params, rng, count):
-    """Seeded random rest-to-rest joint moves of the robot within its strokes.
+    """Seeded random rest-to-rest joint moves within the strokes.
 
     Parameters
     ----------
@@ -518,7 +524,7 @@ class SynchronisationStudy:
         return np.mean(values <= lowest + slack, axis=0)
 
     def ratio_quantile(self, quantity="peak_torque_pct", q=0.5):
-        """Quantile over the moves of each rule's peak over time synchronisation's.
+        """Quantile over the moves of each rule's peak over time's.
 
         Parameters
         ----------
@@ -550,7 +556,7 @@ class SynchronisationStudy:
 
 
 def synchronisation_study(count, *, seed=0, params=None, slack=(1.0, 2.0), samples=401):
-    """Seeded random joint moves of the robot under each synchronisation rule.
+    """Seeded random robot moves under each synchronisation rule.
 
     Parameters
     ----------
