@@ -146,3 +146,22 @@ def test_reading_validation(params):
         spline_path(params.required_points, knots="euclid")
     with pytest.raises(ValueError, match="distinct consecutive positions"):
         spline_path([[2, 0, 0, 0], [2, 0, 0, 1]])
+
+
+def test_reading_figures_build_headless(params, curve):
+    """Check that the two figures of the readings build: one 3-D axes, a 3 x 2 grid of torques."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from optaccel import figures
+
+    segments = gate_move(params, substeps=1, settle_s=0.0)
+    try:
+        paths = figures.gate_paths([segments, curve])
+        assert len(paths.axes) == 1 and len(paths.axes[0].lines) == 2
+        torques = figures.gate_reading_torques([segments, curve])
+        assert len(torques.axes) == 6 and all(len(ax.lines) == 4 for ax in torques.axes)  # 3 kinds + zero line
+    finally:
+        plt.close("all")
