@@ -154,7 +154,7 @@ def test_phase_boundary_velocities():
     (dict(thetaf=[1.0, 0.5]), r"thetaf must have one entry per axis \(3\), got 2"),
     (dict(vmax=[1.0, -1.0, 1.0]), "axis 1: vmax must be > 0"),
     (dict(amax=2.0), "amax must be a sequence"),
-    (dict(tf=0.0), "axis 0: tf must be > 0"),
+    (dict(tf=0.0), "^tf must be > 0"),
     (dict(v0=[0.0, 2.0, 0.0]), r"axis 1: \|v0\| = 2.0 exceeds vmax"),
     (dict(strategy="sync"), "strategy must be one of"),
     (dict(thetaf=[0.0, 0.0, 0.0]), "no axis moves: give tf"),

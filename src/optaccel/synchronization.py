@@ -81,6 +81,8 @@ def _axis_values(name, values, count=None):
 
 def _check_axes(theta0, thetaf, tf, vmax, amax, v0, vf):
     """Validate the group with the planner's own check; rows of floats per axis."""
+    if tf is not None:
+        tf = _check_move(0.0, 0.0, tf, 1.0, 1.0, 0.0, 0.0)[2]  # the group's duration: no axis to name
     theta0 = _axis_values("theta0", theta0)
     count = len(theta0)
     thetaf = _axis_values("thetaf", thetaf, count)
