@@ -24,6 +24,7 @@ parts:
       - file: notebooks/32_single_axis
       - file: notebooks/33_gate_move
       - file: notebooks/34_sensitivity
+      - file: notebooks/35_axis_group
   - caption: "Part IV: beyond the paper"
     numbered: true
     chapters:

@@ -13,6 +13,8 @@ Public API:
   ``tf`` with the smallest peak acceleration (:mod:`optaccel.optimal_s`);
 * :class:`TProfile`, :class:`RampProfile`, :class:`SProfile`, :class:`Profile` -- result objects
   (:mod:`optaccel.profiles`);
+* :func:`plan_axes` -- several axes to one duration, time or phase
+  synchronised (:mod:`optaccel.synchronization`);
 * :mod:`optaccel.paper` -- the procedure exactly as printed.
 
 Modules by role (one concept each; the developer page of the book says
@@ -44,6 +46,7 @@ from optaccel.comparators import s_curve, time_optimal_s_curve, traditional_t
 from optaccel.optimal_s import plan_s
 from optaccel.planner import BatchPlan, InfeasibleError, feasible_durations, min_time, plan, plan_batch
 from optaccel.profiles import Profile, RampProfile, SProfile, TProfile
+from optaccel.synchronization import plan_axes
 
 __version__ = "0.1.0"
 
@@ -62,4 +65,5 @@ __all__ = [
     "TProfile",
     "RampProfile",
     "SProfile",
+    "plan_axes",
 ]
