@@ -8,6 +8,12 @@
   through the four points of Sec. 3.3 in 8 s, all axes together.
 * :func:`metrics` -- beyond the paper: RMS torque, energy, tracking error
   and jerk of every profile.
+* :func:`torque_gap` -- beyond the paper: the lowest peak torque any
+  motion of the same move and duration can have on a figure's axis
+  (:mod:`optaccel.torque_bound`), beside each profile's rigid-body and
+  simulated peak; :func:`rigid_peak_torque_pct`,
+  :func:`min_peak_torque_pct`, :func:`model_variant` and
+  :func:`velocity_torque_share` serve it and the attribution of the gap.
 
 **Limits** of each joint (:func:`axis_limits`), which the paper does not
 give: ``vmax`` is the motor's rated speed at the joint; ``amax`` the
@@ -57,6 +63,7 @@ from optaccel.kinematics import check_strokes, forward_kinematics, inverse_kinem
 from optaccel.parameters import AXES, load_parameters
 from optaccel.planner import InfeasibleError, min_time, plan
 from optaccel.servo import drive_tunings, plant_inertia, simulate_axes
+from optaccel.torque_bound import min_peak_torque_path
 
 __all__ = [
     "KINDS",
@@ -75,6 +82,9 @@ __all__ = [
     "SingleAxisExperiment",
     "GateExperiment",
     "ProfileMetrics",
+    "BOUND_GRID_POINTS",
+    "RIGID_SAMPLES",
+    "TorqueGap",
     "axis_limits",
     "plan_profile",
     "via_velocities",
@@ -82,6 +92,11 @@ __all__ = [
     "single_axis",
     "gate_move",
     "metrics",
+    "rigid_peak_torque_pct",
+    "min_peak_torque_pct",
+    "torque_gap",
+    "model_variant",
+    "velocity_torque_share",
 ]
 
 #: The three velocity profiles, as keys of :data:`optaccel.figures.STYLE`.
@@ -625,6 +640,268 @@ def metrics(experiment, params=None):
                 peak_jerk=move.joint_profiles[AXES.index(name)].peak_jerk,
                 peak_torque_rate_pct_s=response.peak_torque_rate_pct_s))
     return tuple(rows)
+
+
+#: Grid intervals of the lowest-peak time scaling (:mod:`optaccel.torque_bound`) in the experiments.
+BOUND_GRID_POINTS = 200
+
+#: Time samples of a move for its rigid-body torque peak (midpoints of equal steps).
+RIGID_SAMPLES = 20_000
+
+
+@dataclass(frozen=True)
+class TorqueGap:
+    """Beyond the paper: each profile's peak beside the lowest possible.
+
+    Attributes
+    ----------
+    axis : str
+        The figure's axis.
+    min_peak_torque_pct : float
+        :func:`min_peak_torque_pct`: the lowest peak any motion of the same
+        move and duration can have on the axis [% of rated].
+    rigid_peak_torque_pct : dict of str to float
+        By kind, :func:`rigid_peak_torque_pct`: the peak under ideal tracking.
+    simulated_peak_torque_pct : dict of str to float
+        By kind, the simulated drive's peak (the figure's), for the kinds
+        the experiment simulated.
+    """
+
+    axis: str
+    min_peak_torque_pct: float
+    rigid_peak_torque_pct: dict
+    simulated_peak_torque_pct: dict
+
+    def rigid_ratio(self):
+        """Rigid-body peak over the bound, by kind."""
+        return {kind: peak / self.min_peak_torque_pct for kind, peak in self.rigid_peak_torque_pct.items()}
+
+    def simulated_ratio(self):
+        """Simulated peak over the bound, by kind."""
+        return {kind: peak / self.min_peak_torque_pct
+                for kind, peak in self.simulated_peak_torque_pct.items()}
+
+
+def _rigid_samples(joint_profiles, samples):
+    """Joint states at the midpoints of ``samples`` equal steps of the move (open interval).
+
+    At the very end of a move the velocity is zero while the braking
+    acceleration is not; there the model's efficiency switches to
+    "driving" (see :mod:`optaccel.dynamics`) for one instant that no drive
+    sees, so the end points are left out.
+    """
+    duration = max(p.duration for p in joint_profiles)
+    t = (np.arange(samples) + 0.5) * (duration / samples)
+    return (np.stack(x, axis=-1) for x in zip(*(_sample_then_rest(p, t) for p in joint_profiles)))
+
+
+def rigid_peak_torque_pct(joint_profiles, axis, params=None, *, samples=RIGID_SAMPLES):
+    """Peak rigid-body torque of one axis under ideal tracking [% of rated].
+
+    Parameters
+    ----------
+    joint_profiles : sequence of 4 Profile
+        One per joint (order of :data:`optaccel.parameters.AXES`); any
+        profile kind, for instance ``move.joint_profiles`` of a
+        :class:`MoveResult`, or the optimal S curve's.
+    axis : str
+        The axis whose torque is taken.
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    samples : int
+        Time samples over the move.
+
+    Returns
+    -------
+    float
+        ``max |inverse_dynamics| / rated torque * 100`` over the move
+        (:func:`optaccel.dynamics.inverse_dynamics`, through the same
+        transmission and friction model as the simulation).
+    """
+    from optaccel.dynamics import inverse_dynamics
+
+    params = load_parameters() if params is None else params
+    column = AXES.index(axis)
+    q, qd, qdd = _rigid_samples(joint_profiles, samples)
+    torque = inverse_dynamics(params, q, qd, qdd)[:, column]
+    return float(np.max(np.abs(torque)) / params.axes[column].motor.rated_torque_nm * 100.0)
+
+
+def _figure_axis(experiment, axis):
+    if axis is None:
+        if not isinstance(experiment, SingleAxisExperiment):
+            raise ValueError("axis is required for a gate experiment")
+        return experiment.axis
+    if axis not in AXES:
+        raise ValueError(f"axis must be one of {AXES}, got {axis!r}")
+    return axis
+
+
+def _segments(experiment):
+    """``(start joints, end joints, duration)`` of each rest-to-rest segment of the experiment."""
+    if isinstance(experiment, SingleAxisExperiment):
+        profiles = next(iter(experiment.moves.values())).joint_profiles
+        start = np.array([p.sample(0.0)[0] for p in profiles])
+        end = np.array([p.sample(p.duration)[0] for p in profiles])
+        return [(start, end, experiment.tf)]
+    if np.any(experiment.via_velocities != 0.0):
+        raise ValueError("the bound needs a gate move that stops on every via point")
+    points = experiment.joint_points
+    return [(points[i], points[i + 1], float(d)) for i, d in enumerate(experiment.durations_s)]
+
+
+def min_peak_torque_pct(experiment, axis=None, params=None, *, grid_points=BOUND_GRID_POINTS,
+                        frozen_inertia=False):
+    """The lowest peak torque of an axis for the experiment's move [% of rated].
+
+    Parameters
+    ----------
+    experiment : SingleAxisExperiment or GateExperiment
+    axis : str, optional
+        The axis; default the single-axis experiment's (required for a
+        gate experiment).
+    params : RobotParameters, optional
+        The robot model; default :func:`optaccel.parameters.load_parameters`.
+    grid_points : int
+        Grid intervals of the time scaling.
+    frozen_inertia : bool
+        Take each segment's mass matrix at its middle all along it (to
+        measure what the pose dependence contributes).
+
+    Returns
+    -------
+    float
+        Fig. 8: :func:`optaccel.torque_bound.min_peak_torque_path` of the
+        move on the axis, the other joints held.  Gate move: the largest
+        over its segments, each rest to rest in its own duration along the
+        straight joint line between its points; in a segment where the axis
+        does not move, its holding torque at the segment's ends (a lower
+        bound: the velocity terms it feels there depend on how the others
+        move).  Rigid-body torque under ideal tracking, through the same
+        transmission and friction model as the simulation.
+    """
+    from optaccel.dynamics import inverse_dynamics
+
+    params = load_parameters() if params is None else params
+    axis = _figure_axis(experiment, axis)
+    column = AXES.index(axis)
+    rated = params.axes[column].motor.rated_torque_nm
+    peaks = []
+    for start, end, duration in _segments(experiment):
+        if start[column] != end[column]:
+            bound = min_peak_torque_path(params, start, end, duration, axes=(axis,), grid_points=grid_points,
+                                         inertia_at=0.5 if frozen_inertia else None)
+            peaks.append(bound.peak)
+        else:
+            rest = np.zeros((2, 4))
+            holding = inverse_dynamics(params, np.stack([start, end]), rest, rest)[:, column]
+            peaks.append(float(np.max(np.abs(holding))) / rated)
+    return max(peaks) * 100.0
+
+
+def torque_gap(experiment, axis=None, params=None, *, profiles=None, grid_points=BOUND_GRID_POINTS):
+    """Each profile's rigid and simulated peak beside the lowest possible.
+
+    Parameters
+    ----------
+    experiment : SingleAxisExperiment or GateExperiment
+    axis : str, optional
+        The figure's axis; default the single-axis experiment's (required
+        for a gate experiment).
+    params : RobotParameters, optional
+        The robot model of the bound and the rigid peaks; default
+        :func:`optaccel.parameters.load_parameters`.  The simulated peaks
+        are the experiment's own.
+    profiles : dict of str to sequence of Profile, optional
+        Joint profiles by kind whose rigid peaks to take (for instance the
+        experiment's kinds plus ``"optimal_s"``); default those of the
+        experiment's moves.
+    grid_points : int
+        Grid intervals of the bound's time scaling.
+
+    Returns
+    -------
+    TorqueGap
+    """
+    params = load_parameters() if params is None else params
+    axis = _figure_axis(experiment, axis)
+    if profiles is None:
+        profiles = {kind: move.joint_profiles for kind, move in experiment.moves.items()}
+    return TorqueGap(
+        axis=axis,
+        min_peak_torque_pct=min_peak_torque_pct(experiment, axis, params, grid_points=grid_points),
+        rigid_peak_torque_pct={kind: rigid_peak_torque_pct(joints, axis, params)
+                               for kind, joints in profiles.items()},
+        simulated_peak_torque_pct={kind: move.peak_torque_pct(axis) for kind, move in experiment.moves.items()})
+
+
+def model_variant(params=None, *, gravity=True, friction=True):
+    """The robot model with gravity or friction taken out, to attribute a gap.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    gravity : bool
+        Keep gravity (else ``g = 0``).
+    friction : bool
+        Keep friction and transmission losses (else no viscous or Coulomb
+        friction and efficiency 1).
+
+    Returns
+    -------
+    RobotParameters
+        A copy; for the rigid-body computations only (not validated as a
+        parameter file is).
+    """
+    import dataclasses
+
+    params = load_parameters() if params is None else params
+    if not gravity:
+        params = dataclasses.replace(params, gravity_m_s2=0.0)
+    if not friction:
+        axes = tuple(dataclasses.replace(
+            axis, friction=dataclasses.replace(axis.friction, viscous_nm_s_per_rad=0.0, coulomb_nm=0.0),
+            transmission=dataclasses.replace(axis.transmission, efficiency=1.0)) for axis in params.axes)
+        params = dataclasses.replace(params, axes=axes)
+    return params
+
+
+def velocity_torque_share(joint_profiles, axis, params=None, *, samples=RIGID_SAMPLES):
+    """Largest velocity-dependent torque of an axis, relative to its peak.
+
+    Parameters
+    ----------
+    joint_profiles : sequence of 4 Profile
+        One per joint, as for :func:`rigid_peak_torque_pct`.
+    axis : str
+        The axis.
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    samples : int
+        Time samples over the move.
+
+    Returns
+    -------
+    float
+        ``max |c(q, qd) e / N + viscous N qd|`` over the move divided by
+        the axis's peak rigid-body torque: the centrifugal and Coriolis
+        forces through the transmission (efficiency factor ``e`` of the
+        full torque's direction) and viscous friction.
+    """
+    from optaccel.dynamics import inverse_dynamics, joint_forces
+
+    params = load_parameters() if params is None else params
+    column = AXES.index(axis)
+    q, qd, qdd = _rigid_samples(joint_profiles, samples)
+    force = joint_forces(params, q, qd, qdd)[:, column]
+    velocity_force = force - joint_forces(params, q, np.zeros_like(qd), qdd)[:, column]
+    spec = params.axes[column]
+    ratio, eta = spec.transmission.ratio, spec.transmission.efficiency
+    factor = np.where(force * qd[:, column] >= 0.0, 1.0 / eta, eta)
+    velocity = velocity_force * factor / ratio + spec.friction.viscous_nm_s_per_rad * ratio * qd[:, column]
+    peak = np.max(np.abs(inverse_dynamics(params, q, qd, qdd)[:, column]))
+    return float(np.max(np.abs(velocity)) / peak)
 
 
 _MOVED = ("SensitivityCase", "SensitivityStudy", "INERTIA_SETTING", "parameter_sensitivity", "move_sensitivity")
