@@ -11,6 +11,8 @@ Public API:
   (:mod:`optaccel.comparators`);
 * :class:`TProfile`, :class:`RampProfile`, :class:`SProfile`, :class:`Profile` -- result objects
   (:mod:`optaccel.profiles`);
+* :func:`min_peak_torque`, :func:`min_peak_torque_path`, :class:`TorqueBound` -- beyond the
+  paper: the lowest peak torque of a move of given duration (:mod:`optaccel.torque_bound`);
 * :mod:`optaccel.paper` -- the procedure exactly as printed.
 """
 
@@ -18,6 +20,7 @@ from optaccel import paper  # noqa: F401  (optaccel.paper.plan_as_printed, as do
 from optaccel.comparators import s_curve, time_optimal_s_curve, traditional_t
 from optaccel.planner import BatchPlan, InfeasibleError, feasible_durations, min_time, plan, plan_batch
 from optaccel.profiles import Profile, RampProfile, SProfile, TProfile
+from optaccel.torque_bound import TorqueBound, min_peak_torque, min_peak_torque_path
 
 __version__ = "0.1.0"
 
@@ -35,4 +38,7 @@ __all__ = [
     "TProfile",
     "RampProfile",
     "SProfile",
+    "min_peak_torque",
+    "min_peak_torque_path",
+    "TorqueBound",
 ]

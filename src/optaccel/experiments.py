@@ -52,6 +52,7 @@ Every result is a frozen dataclass; nothing here draws
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -83,7 +84,7 @@ __all__ = [
     "GateExperiment",
     "ProfileMetrics",
     "BOUND_GRID_POINTS",
-    "RIGID_SAMPLES",
+    "RIGID_STEP_S",
     "TorqueGap",
     "axis_limits",
     "plan_profile",
@@ -645,8 +646,8 @@ def metrics(experiment, params=None):
 #: Grid intervals of the lowest-peak time scaling (:mod:`optaccel.torque_bound`) in the experiments.
 BOUND_GRID_POINTS = 200
 
-#: Time samples of a move for its rigid-body torque peak (midpoints of equal steps).
-RIGID_SAMPLES = 20_000
+#: Time step of the rigid-body torque samples of a move [s] (then refined near the peaks).
+RIGID_STEP_S = 1e-3
 
 
 @dataclass(frozen=True)
@@ -682,8 +683,13 @@ class TorqueGap:
                 for kind, peak in self.simulated_peak_torque_pct.items()}
 
 
-def _rigid_samples(joint_profiles, samples):
-    """Joint states at the midpoints of ``samples`` equal steps of the move (open interval).
+def _rigid_samples(joint_profiles, t):
+    """Joint states at times ``t`` (the joints that end early rest at their end)."""
+    return (np.stack(x, axis=-1) for x in zip(*(_sample_then_rest(p, t) for p in joint_profiles)))
+
+
+def _move_times(joint_profiles, step_s):
+    """Midpoints of equal steps over the move (open interval).
 
     At the very end of a move the velocity is zero while the braking
     acceleration is not; there the model's efficiency switches to
@@ -691,11 +697,11 @@ def _rigid_samples(joint_profiles, samples):
     sees, so the end points are left out.
     """
     duration = max(p.duration for p in joint_profiles)
-    t = (np.arange(samples) + 0.5) * (duration / samples)
-    return (np.stack(x, axis=-1) for x in zip(*(_sample_then_rest(p, t) for p in joint_profiles)))
+    count = max(2, math.ceil(duration / step_s))
+    return (np.arange(count) + 0.5) * (duration / count), duration
 
 
-def rigid_peak_torque_pct(joint_profiles, axis, params=None, *, samples=RIGID_SAMPLES):
+def rigid_peak_torque_pct(joint_profiles, axis, params=None, *, step_s=RIGID_STEP_S):
     """Peak rigid-body torque of one axis under ideal tracking [% of rated].
 
     Parameters
@@ -708,8 +714,8 @@ def rigid_peak_torque_pct(joint_profiles, axis, params=None, *, samples=RIGID_SA
         The axis whose torque is taken.
     params : RobotParameters, optional
         Default :func:`optaccel.parameters.load_parameters`.
-    samples : int
-        Time samples over the move.
+    step_s : float
+        Time step of the samples [s] (refined near the peaks).
 
     Returns
     -------
@@ -718,13 +724,35 @@ def rigid_peak_torque_pct(joint_profiles, axis, params=None, *, samples=RIGID_SA
         (:func:`optaccel.dynamics.inverse_dynamics`, through the same
         transmission and friction model as the simulation).
     """
+    params = load_parameters() if params is None else params
+    return _rigid_peaks_pct(tuple(joint_profiles), params, float(step_s))[AXES.index(axis)]
+
+
+@functools.lru_cache(maxsize=32)
+def _rigid_peaks_pct(joint_profiles, params, step_s):
+    """Peak rigid-body torque % of every axis (cached: the gate's three figures share one move).
+
+    Sampled every ``step_s``, then resampled finely within a step of each
+    axis's largest samples, so that a peak reached for an instant (the S
+    curve's) is not missed by up to a step's worth of slope.
+    """
     from optaccel.dynamics import inverse_dynamics
 
-    params = load_parameters() if params is None else params
-    column = AXES.index(axis)
-    q, qd, qdd = _rigid_samples(joint_profiles, samples)
-    torque = inverse_dynamics(params, q, qd, qdd)[:, column]
-    return float(np.max(np.abs(torque)) / params.axes[column].motor.rated_torque_nm * 100.0)
+    t, duration = _move_times(joint_profiles, step_s)
+    torque = np.abs(inverse_dynamics(params, *_rigid_samples(joint_profiles, t)))
+    step = t[1] - t[0]
+    best = np.argsort(torque, axis=0)[-_REFINED_PEAKS:].ravel()
+    fine = (t[best][:, None] + np.linspace(-step, step, _REFINED_SAMPLES)).ravel()
+    fine = np.clip(fine, 1e-9 * duration, duration * (1.0 - 1e-9))
+    fine_torque = np.abs(inverse_dynamics(params, *_rigid_samples(joint_profiles, fine)))
+    peak = np.maximum(torque.max(axis=0), fine_torque.max(axis=0))
+    rated = np.array([axis.motor.rated_torque_nm for axis in params.axes])
+    return tuple(float(x) for x in peak / rated * 100.0)
+
+
+# largest coarse samples per axis resampled, and the fine samples across each one's two steps
+_REFINED_PEAKS = 6
+_REFINED_SAMPLES = 129
 
 
 def _figure_axis(experiment, axis):
@@ -867,7 +895,7 @@ def model_variant(params=None, *, gravity=True, friction=True):
     return params
 
 
-def velocity_torque_share(joint_profiles, axis, params=None, *, samples=RIGID_SAMPLES):
+def velocity_torque_share(joint_profiles, axis, params=None, *, step_s=RIGID_STEP_S):
     """Largest velocity-dependent torque of an axis, relative to its peak.
 
     Parameters
@@ -878,8 +906,8 @@ def velocity_torque_share(joint_profiles, axis, params=None, *, samples=RIGID_SA
         The axis.
     params : RobotParameters, optional
         Default :func:`optaccel.parameters.load_parameters`.
-    samples : int
-        Time samples over the move.
+    step_s : float
+        Time step of the samples [s].
 
     Returns
     -------
@@ -893,7 +921,7 @@ def velocity_torque_share(joint_profiles, axis, params=None, *, samples=RIGID_SA
 
     params = load_parameters() if params is None else params
     column = AXES.index(axis)
-    q, qd, qdd = _rigid_samples(joint_profiles, samples)
+    q, qd, qdd = _rigid_samples(joint_profiles, _move_times(joint_profiles, step_s)[0])
     force = joint_forces(params, q, qd, qdd)[:, column]
     velocity_force = force - joint_forces(params, q, np.zeros_like(qd), qdd)[:, column]
     spec = params.axes[column]
