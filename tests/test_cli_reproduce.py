@@ -39,7 +39,7 @@ def test_json_schema_is_exact(full_run):
     assert list(data) == ["fig8", "fig9", "fig10", "fig11", "fig12"]
     axes = {"fig8": "horizontal", "fig10": "waist", "fig11": "horizontal", "fig12": "vertical"}
     for name, axis in axes.items():
-        assert set(data[name]) == {"axis", "peak_torque_pct"}, name
+        assert set(data[name]) == {"axis", "peak_torque_pct", "min_peak_torque_pct", "rigid_peak_torque_pct"}, name
         assert data[name]["axis"] == axis
         peaks = data[name]["peak_torque_pct"]
         assert set(peaks) == KINDS, name

@@ -223,3 +223,25 @@ def test_path_bound_all_axes_and_refusal(params):
         min_peak_torque_path(params, start, end, 1.94, axes=("waist",))
     with pytest.raises(ValueError, match="axes"):
         min_peak_torque_path(params, start, end, 1.94, axes=("elbow",))
+
+
+def test_reproduce_json_has_the_bound_and_the_rigid_peaks(tmp_path):
+    """Check fig8 and fig12 of reproduce --json: the new keys equal torque_gap, bound <= every peak."""
+    import io
+    import json
+
+    from optaccel import experiments
+    from optaccel.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    assert main(["reproduce", "fig8", "fig12", "--out", str(tmp_path), "--json"], out=out, err=err) == 0, \
+        err.getvalue()
+    data = json.loads(out.getvalue())
+    results = {"fig8": (experiments.single_axis(), "horizontal"), "fig12": (experiments.gate_move(), "vertical")}
+    for name, (experiment, axis) in results.items():
+        gap = experiments.torque_gap(experiment, axis)
+        assert data[name]["min_peak_torque_pct"] == gap.min_peak_torque_pct, name
+        assert data[name]["rigid_peak_torque_pct"] == gap.rigid_peak_torque_pct, name
+        for kind, rigid in gap.rigid_peak_torque_pct.items():
+            assert gap.min_peak_torque_pct <= rigid, (name, kind)
+            assert gap.min_peak_torque_pct <= data[name]["peak_torque_pct"][kind], (name, kind)

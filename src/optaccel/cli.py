@@ -163,9 +163,14 @@ def _figure_summary(name, experiment):
     if name == "fig9":
         return {"duration_s": experiment.duration_s,
                 "max_via_point_error_mm": experiment.max_via_point_error_mm}
+    from optaccel.experiments import torque_gap
+
     axis = FIGURE_AXES[name]
     peaks = experiment.peak_torque_pct() if name == "fig8" else experiment.peak_torque_pct(axis)
-    return {"axis": axis, "peak_torque_pct": {kind: peaks[kind] for kind in KINDS}}
+    gap = torque_gap(experiment, axis)
+    return {"axis": axis, "peak_torque_pct": {kind: peaks[kind] for kind in KINDS},
+            "min_peak_torque_pct": gap.min_peak_torque_pct,
+            "rigid_peak_torque_pct": {kind: gap.rigid_peak_torque_pct[kind] for kind in KINDS}}
 
 
 def main(argv=None, out=None, err=None):

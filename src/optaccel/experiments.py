@@ -803,9 +803,9 @@ def min_peak_torque_pct(experiment, axis=None, params=None, *, grid_points=BOUND
         move on the axis, the other joints held.  Gate move: the largest
         over its segments, each rest to rest in its own duration along the
         straight joint line between its points; in a segment where the axis
-        does not move, its holding torque at the segment's ends (a lower
-        bound: the velocity terms it feels there depend on how the others
-        move).  Rigid-body torque under ideal tracking, through the same
+        does not move, a lower bound from its holding torque and the
+        velocity terms it feels (exact for the sliders while the waist
+        turns; see ``_still_axis_bound``).  Rigid-body torque under ideal tracking, through the same
         transmission and friction model as the simulation.
     """
     from optaccel.dynamics import inverse_dynamics
@@ -817,14 +817,44 @@ def min_peak_torque_pct(experiment, axis=None, params=None, *, grid_points=BOUND
     peaks = []
     for start, end, duration in _segments(experiment):
         if start[column] != end[column]:
-            bound = min_peak_torque_path(params, start, end, duration, axes=(axis,), grid_points=grid_points,
-                                         inertia_at=0.5 if frozen_inertia else None)
-            peaks.append(bound.peak)
+            peaks.append(_segment_bound(tuple(start), tuple(end), duration, axis, params, grid_points,
+                                        0.5 if frozen_inertia else None))
         else:
-            rest = np.zeros((2, 4))
-            holding = inverse_dynamics(params, np.stack([start, end]), rest, rest)[:, column]
-            peaks.append(float(np.max(np.abs(holding))) / rated)
+            peaks.append(_still_axis_bound(params, start, end, duration, column) / rated)
     return max(peaks) * 100.0
+
+
+def _still_axis_bound(params, start, end, duration, column):
+    """A lower bound on the peak torque of a joint that holds still while others move [N m].
+
+    Its torque is ``alpha(s) + beta(s) b`` along the path (holding plus
+    velocity terms, ``b = s'^2``).  At the ends the path is at rest, so
+    ``|alpha|`` there counts; and a motion lasting ``duration`` has a point
+    where ``b >= 1 / duration^2`` (else ``integral ds / sqrt(b)`` would
+    exceed it), so where ``alpha`` and ``beta`` never have opposite signs
+    the peak is at least ``min_s |alpha| + |beta| / duration^2`` -- exact
+    (an infimum) when they are constant, as for the sliders while the waist
+    turns.
+    """
+    from optaccel.dynamics import inverse_dynamics
+
+    s = np.linspace(0.0, 1.0, 201)[:, None]
+    delta = end - start
+    q = start + s * delta
+    zero = np.zeros_like(q)
+    alpha = inverse_dynamics(params, q, zero, zero)[:, column]
+    beta = inverse_dynamics(params, q, zero + delta, zero)[:, column] - alpha
+    bound = max(abs(alpha[0]), abs(alpha[-1]))
+    if np.all(alpha * beta >= 0.0):
+        bound = max(bound, float(np.min(np.abs(alpha) + np.abs(beta) / duration ** 2)))
+    return float(bound)
+
+
+@functools.lru_cache(maxsize=64)
+def _segment_bound(start, end, duration, axis, params, grid_points, inertia_at):
+    """One segment's bound (cached: a figure and its JSON summary ask for the same)."""
+    return min_peak_torque_path(params, np.array(start), np.array(end), duration, axes=(axis,),
+                                grid_points=grid_points, inertia_at=inertia_at).peak
 
 
 def torque_gap(experiment, axis=None, params=None, *, profiles=None, grid_points=BOUND_GRID_POINTS):

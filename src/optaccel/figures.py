@@ -281,8 +281,8 @@ def fig7():
     return fig
 
 
-def _torque_figure(moves, axis, title):
-    """Torque % of one axis against time, one curve per profile kind."""
+def _torque_figure(moves, axis, title, bound_pct=None):
+    """Torque % of one axis against time, one curve per profile kind, and the bound's level."""
     fig, ax = _new_axes()
     for kind, move in moves.items():
         response = move.responses[axis]
@@ -290,6 +290,11 @@ def _torque_figure(moves, axis, title):
         ax.plot(response.time_s, response.torque_pct,
                 **(STYLE[kind] | dict(label=f"{STYLE[kind]['label']} (peak {peak:.1f} %)")))
     ax.axhline(0.0, color="0.6", linewidth=0.8)
+    if bound_pct is not None:
+        # the lowest peak any motion of the move and duration can have (optaccel.torque_bound)
+        for level in (bound_pct, -bound_pct):
+            ax.axhline(level, color="0.45", linewidth=0.8, linestyle="--",
+                       label=f"lowest possible peak ({bound_pct:.1f} %)" if level > 0 else None)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("torque [% of rated]")
     ax.set_title(title, fontsize="medium")
@@ -298,22 +303,26 @@ def _torque_figure(moves, axis, title):
     return fig
 
 
-def fig8(experiment=None):
+def fig8(experiment=None, *, bound=True):
     """Fig. 8: torque % of the horizontal axis moved alone, three profiles.
 
     Parameters
     ----------
     experiment : optaccel.experiments.SingleAxisExperiment, optional
         Default :func:`optaccel.experiments.single_axis` ``()``.
+    bound : bool
+        Mark the lowest possible peak (:func:`optaccel.experiments.min_peak_torque_pct`),
+        a thin grey dashed line at plus and minus its level.
     """
-    from optaccel.experiments import single_axis
+    from optaccel.experiments import min_peak_torque_pct, single_axis
 
     experiment = single_axis() if experiment is None else experiment
     unit = "mm" if experiment.axis in ("vertical", "horizontal") else "deg"
     scale = 1e3 if unit == "mm" else 180.0 / np.pi
     distance = (experiment.thetaf - experiment.theta0) * scale
     return _torque_figure(experiment.moves, experiment.axis,
-                          f"{experiment.axis} axis alone: {distance:.0f} {unit} in {experiment.tf:g} s")
+                          f"{experiment.axis} axis alone: {distance:.0f} {unit} in {experiment.tf:g} s",
+                          min_peak_torque_pct(experiment) if bound else None)
 
 
 def fig9(experiment=None):
@@ -349,42 +358,49 @@ def fig9(experiment=None):
     return fig
 
 
-def _gate_torque(experiment, axis):
-    from optaccel.experiments import gate_move
+def _gate_torque(experiment, axis, bound):
+    from optaccel.experiments import gate_move, min_peak_torque_pct
 
     experiment = gate_move() if experiment is None else experiment
     return _torque_figure(experiment.moves, axis,
-                          f"{axis} axis during the gate move ({experiment.duration_s:g} s)")
+                          f"{axis} axis during the gate move ({experiment.duration_s:g} s)",
+                          min_peak_torque_pct(experiment, axis) if bound else None)
 
 
-def fig10(experiment=None):
+def fig10(experiment=None, *, bound=True):
     """Fig. 10: torque % of the waist axis during the gate move, three profiles.
 
     Parameters
     ----------
     experiment : optaccel.experiments.GateExperiment, optional
         Default :func:`optaccel.experiments.gate_move` ``()``.
+    bound : bool
+        Mark the lowest possible peak (:func:`optaccel.experiments.min_peak_torque_pct`).
     """
-    return _gate_torque(experiment, "waist")
+    return _gate_torque(experiment, "waist", bound)
 
 
-def fig11(experiment=None):
+def fig11(experiment=None, *, bound=True):
     """Fig. 11: torque % of the horizontal axis during the gate move, three profiles.
 
     Parameters
     ----------
     experiment : optaccel.experiments.GateExperiment, optional
         Default :func:`optaccel.experiments.gate_move` ``()``.
+    bound : bool
+        Mark the lowest possible peak (:func:`optaccel.experiments.min_peak_torque_pct`).
     """
-    return _gate_torque(experiment, "horizontal")
+    return _gate_torque(experiment, "horizontal", bound)
 
 
-def fig12(experiment=None):
+def fig12(experiment=None, *, bound=True):
     """Fig. 12: torque % of the vertical axis during the gate move, three profiles.
 
     Parameters
     ----------
     experiment : optaccel.experiments.GateExperiment, optional
         Default :func:`optaccel.experiments.gate_move` ``()``.
+    bound : bool
+        Mark the lowest possible peak (:func:`optaccel.experiments.min_peak_torque_pct`).
     """
-    return _gate_torque(experiment, "vertical")
+    return _gate_torque(experiment, "vertical", bound)
