@@ -808,7 +808,6 @@ def min_peak_torque_pct(experiment, axis=None, params=None, *, grid_points=BOUND
         turns; see ``_still_axis_bound``).  Rigid-body torque under ideal tracking, through the same
         transmission and friction model as the simulation.
     """
-    from optaccel.dynamics import inverse_dynamics
 
     params = load_parameters() if params is None else params
     axis = _figure_axis(experiment, axis)

@@ -69,7 +69,7 @@ GRID_POINTS = 400
 TORQUE_RTOL = 1e-9
 
 # fixed-point iterations for the rate at an interval's end
-_END_ITERATIONS = 2
+_END_ITERATIONS = 1
 
 # an infeasible torque bound counts as this log-duration ratio in the root search
 _TOO_SLOW = 50.0
@@ -430,26 +430,7 @@ def _solve(bounds, caps, grid_points, tf, start_rate, end_rate, estimate, *, sho
         duration = fastest(torque)[1]
         return _TOO_SLOW if not math.isfinite(duration) else math.log(duration / tf)
 
-    low = high = estimate
-    for _ in range(200):
-        if log_ratio(high) <= 0.0:
-            break
-        low, high = high, high * 2.0
-    else:
-        raise ValueError(f"tf = {tf!r} s is too short for this move")
-    for _ in range(200):
-        if log_ratio(low) > 0.0:
-            break
-        low, high = low * 0.5, low
-    else:
-        raise ValueError("the move needs no torque at all (zero inertia and load?)")
-    if log_ratio(high) == 0.0:
-        torque = high
-    else:
-        torque = brentq(log_ratio, low, high, xtol=1e-300, rtol=TORQUE_RTOL, maxiter=500)
-    # the root search ends within tolerance on either side: take the feasible side
-    while not math.isfinite(fastest(torque)[1]) or fastest(torque)[1] > tf * (1.0 + 1e-9):
-        torque *= 1.0 + TORQUE_RTOL
+    torque = _root(log_ratio, estimate)
     upper, duration = fastest(torque)
     lower = _slowest(bounds, grid_points, torque, b0, bf, upper)
     slow = _duration(lower, grid_points)
@@ -479,6 +460,34 @@ def _step(bounds, j_from, j_to, b, step, torque, side):
         end = bounds(j_to, max(b + 2.0 * step * a, 0.0), torque)
         a = min(first[1], end[1]) if side else max(first[0], end[0])
     return a
+
+
+def _root(log_ratio, estimate):
+    """The torque bound where ``log_ratio`` (log of duration over ``tf``, decreasing) reaches zero.
+
+    A bracket from ``estimate`` by steps that assume a duration going as
+    ``T**-0.5`` (overshooting a little, doubling when that fails), then
+    Brent's method to :data:`TORQUE_RTOL`; returns the feasible end
+    (``log_ratio <= 0``).
+    """
+    x = math.log(estimate)
+    y = log_ratio(estimate)
+    step = 1.0
+    for _ in range(200):
+        guess = x + (2.2 * y if y != _TOO_SLOW else 0.0)
+        guess = guess + math.copysign(step, y) if abs(guess - x) < 1e-3 or y == _TOO_SLOW else guess
+        other = log_ratio(math.exp(guess))
+        if (other <= 0.0) != (y <= 0.0):
+            break
+        x, y, step = guess, other, 2.0 * step
+    else:
+        raise ValueError("no torque bound makes the move last tf (is tf too short?)")
+    low, high = sorted((x, guess))
+    root = brentq(lambda z: log_ratio(math.exp(z)), low, high, xtol=0.5 * TORQUE_RTOL, rtol=1e-15, maxiter=500)
+    torque = math.exp(root)
+    while log_ratio(torque) > 0.0:
+        torque *= 1.0 + TORQUE_RTOL
+    return torque
 
 
 def _fastest(bounds, cap, grid_points, torque, b0, bf):
