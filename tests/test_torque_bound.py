@@ -245,3 +245,80 @@ def test_reproduce_json_has_the_bound_and_the_rigid_peaks(tmp_path):
         for kind, rigid in gap.rigid_peak_torque_pct.items():
             assert gap.min_peak_torque_pct <= rigid, (name, kind)
             assert gap.min_peak_torque_pct <= data[name]["peak_torque_pct"][kind], (name, kind)
+
+
+@pytest.fixture(scope="module")
+def single(params):
+    from optaccel import experiments
+
+    return experiments.single_axis(params)
+
+
+def test_torque_gap_of_fig8(single, params):
+    """Check Fig. 8: bound <= every rigid and simulated peak; ratios; rigid peak vs dense sampling."""
+    from optaccel import experiments
+
+    gap = experiments.torque_gap(single, params=params)
+    assert gap.axis == "horizontal"
+    assert set(gap.rigid_peak_torque_pct) == set(experiments.KINDS)
+    for kind in experiments.KINDS:
+        assert gap.min_peak_torque_pct <= gap.rigid_peak_torque_pct[kind], kind
+        assert gap.min_peak_torque_pct <= gap.simulated_peak_torque_pct[kind], kind
+        assert gap.rigid_ratio()[kind] == pytest.approx(
+            gap.rigid_peak_torque_pct[kind] / gap.min_peak_torque_pct, rel=1e-15)
+        # the drives track closely: simulated and rigid peaks within 10 %
+        assert gap.simulated_peak_torque_pct[kind] == pytest.approx(gap.rigid_peak_torque_pct[kind], rel=0.1)
+    # an independent sampling: 400 000 points of the open interval, no refinement
+    column = AXES.index("horizontal")
+    for kind, move in single.moves.items():
+        t = (np.arange(400_000) + 0.5) * (single.tf / 400_000)
+        q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*(p.sample(t) for p in move.joint_profiles)))
+        dense = np.max(np.abs(inverse_dynamics(params, q, qd, qdd)[:, column]))
+        dense = dense / params.axes[column].motor.rated_torque_nm * 100.0
+        assert gap.rigid_peak_torque_pct[kind] == pytest.approx(dense, rel=2e-4), kind
+    # the profiles to evaluate are an input: an extra kind is taken as given
+    extra = experiments.torque_gap(single, params=params,
+                                   profiles={"optimal_t": single.moves["optimal_t"].joint_profiles})
+    assert extra.rigid_peak_torque_pct == {"optimal_t": gap.rigid_peak_torque_pct["optimal_t"]}
+
+
+def test_model_variant_and_velocity_share(single, params):
+    """Check the variants take out gravity / friction, and velocity shares lie in [0, 1]."""
+    from optaccel import experiments
+    from optaccel.dynamics import gravity_torque
+
+    q = np.array([0.3, 0.25, 0.35, 0.1])
+    assert np.all(gravity_torque(experiments.model_variant(params, gravity=False), q) == 0.0)
+    assert np.any(gravity_torque(params, q) != 0.0)
+    bare = experiments.model_variant(params, friction=False)
+    assert all(a.transmission.efficiency == 1.0 and a.friction.coulomb_nm == 0.0
+               and a.friction.viscous_nm_s_per_rad == 0.0 for a in bare.axes)
+    assert params.axes[0].transmission.efficiency < 1.0  # the original is untouched
+    for kind, move in single.moves.items():
+        share = experiments.velocity_torque_share(move.joint_profiles, "horizontal", params)
+        assert 0.0 <= share <= 1.0, kind
+    with pytest.raises(ValueError, match="axis is required"):
+        experiments.min_peak_torque_pct(object())
+    with pytest.raises(ValueError, match="axis must be one of"):
+        experiments.min_peak_torque_pct(single, "elbow")
+
+
+def test_figure_marks_the_bound(single, params):
+    """Check Fig. 8 carries the grey dashed lines at +-bound, and not with bound=False."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from optaccel import experiments, figures
+
+    bound = experiments.min_peak_torque_pct(single)
+    fig = figures.fig8(single)
+    dashed = [line for line in fig.axes[0].get_lines() if line.get_linestyle() == "--"
+              and matplotlib.colors.same_color(line.get_color(), "0.45")]
+    assert sorted(line.get_ydata()[0] for line in dashed) == pytest.approx([-bound, bound], rel=1e-12)
+    assert any("lowest possible peak" in (line.get_label() or "") for line in dashed)
+    plt.close(fig)
+    fig = figures.fig8(single, bound=False)
+    assert not any("lowest possible peak" in (line.get_label() or "") for line in fig.axes[0].get_lines())
+    plt.close(fig)
