@@ -780,7 +780,7 @@ def _segments(experiment):
 
 def min_peak_torque_pct(experiment, axis=None, params=None, *, grid_points=BOUND_GRID_POINTS,
                         frozen_inertia=False):
-    """The lowest peak torque of an axis for the experiment's move [% of rated].
+    """Lowest possible peak torque of an axis for the move [% of rated].
 
     Parameters
     ----------
@@ -805,7 +805,7 @@ def min_peak_torque_pct(experiment, axis=None, params=None, *, grid_points=BOUND
         straight joint line between its points; in a segment where the axis
         does not move, a lower bound from its holding torque and the
         velocity terms it feels (exact for the sliders while the waist
-        turns; see ``_still_axis_bound``).  Rigid-body torque under ideal tracking, through the same
+        turns).  Rigid-body torque under ideal tracking, through the same
         transmission and friction model as the simulation.
     """
 
@@ -893,7 +893,7 @@ def torque_gap(experiment, axis=None, params=None, *, profiles=None, grid_points
 
 
 def model_variant(params=None, *, gravity=True, friction=True):
-    """The robot model with gravity or friction taken out, to attribute a gap.
+    """The robot model without gravity or friction, to attribute a gap.
 
     Parameters
     ----------

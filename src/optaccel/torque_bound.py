@@ -15,28 +15,34 @@
 (for one joint ``q = theta0 + s (thetaf - theta0)``): with ``b = s'^2``,
 ``s'' = db/ds / 2`` and every torque is a function of ``(s, b, s'')``
 monotone in ``s''``, so at each state the admissible accelerations under
-a torque bound ``T`` form an interval.  For a given ``T`` the fastest
-motion is the lower envelope of the maximum-acceleration curve from the
-start and the maximum-deceleration curve from the end (velocity caps
-included), integrated in ``b`` on :data:`GRID_POINTS` intervals with the
-midpoint rule (second order).  Its duration decreases with ``T``; the
-bound is the ``T`` at which it equals ``tf`` (Brent's method, relative
-tolerance :data:`TORQUE_RTOL`), and that fastest motion, which then lasts
-exactly ``tf``, attains it.  When even the slowest admissible motion
-(brake from the start, accelerate into the end) arrives before ``tf``,
-the joint would do better to pass ``thetaf`` and come back; such moves,
-and moves whose ``v0`` or ``vf`` points away from ``thetaf``, are refused
-with :class:`ValueError`: only motions along the path in one direction
-are searched.  Where the fastest motion at the bound is shorter than
-``tf`` (the bound is a holding torque that no speed lowers), the
-returned motion blends it with the slowest one (``b = w b_fast + (1 -
-w) b_slow``; admissible when the torque is linear in ``(s'', b)``) to
-last exactly ``tf``.
+a torque bound ``T`` form an interval.  On :data:`GRID_POINTS` intervals
+of ``s`` the motion has one constant acceleration per interval, admissible
+at both of the interval's ends.  For a given ``T`` the fastest such motion
+is the lower envelope of the maximum-acceleration curve from the start
+and the maximum-deceleration curve from the end (velocity caps included);
+its duration (exact for piecewise-constant acceleration) decreases with
+``T``, and the bound is the ``T`` at which it equals ``tf`` (Brent's
+method on ``log T``, relative tolerance :data:`TORQUE_RTOL`).  That
+fastest motion, which then lasts exactly ``tf``, attains it.
 
-The discretisation error of ``peak`` is of order ``GRID_POINTS**-2``
-(tests show the convergence); the returned profile has piecewise-constant
-acceleration (one piece per grid interval), and its own torque peak
-equals ``peak`` to within the grid's resolution.
+When even the slowest admissible motion (brake from the start, accelerate
+into the end) arrives before ``tf``, the joint would do better to pass
+``thetaf`` and come back; such moves, and moves whose ``v0`` or ``vf``
+points away from ``thetaf``, are refused with :class:`ValueError`: only
+motions along the path in one direction are searched.  Where the fastest
+motion at the bound is shorter than ``tf`` (the bound is a holding torque
+that no speed lowers), the returned motion blends it with the slowest one
+(``b = w b_fast + (1 - w) b_slow``; admissible when the torque is linear
+in ``(s'', b)``) to last exactly ``tf``.
+
+**Accuracy.**  ``peak`` is the peak torque of the returned motion at the
+grid nodes, so it is achievable; it exceeds the infimum over all motions
+by a discretisation error of first order in ``1 / GRID_POINTS``, about
+0.1-0.3 % at the default grid on the tests' and the robot's moves (the
+tests show the convergence).  Where the switch from accelerating to
+braking falls inside an interval the error is about ``1e-5`` relative
+even for a constant inertia and load.  Between nodes the motion's torque
+stays within the grid's resolution of ``peak``.
 
 This module plans no paper profile (:mod:`optaccel.planner`,
 :mod:`optaccel.comparators`) and runs no experiment
