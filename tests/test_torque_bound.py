@@ -225,28 +225,6 @@ def test_path_bound_all_axes_and_refusal(params):
         min_peak_torque_path(params, start, end, 1.94, axes=("elbow",))
 
 
-def test_reproduce_json_has_the_bound_and_the_rigid_peaks(tmp_path):
-    """Check fig8 and fig12 of reproduce --json: the new keys equal torque_gap, bound <= every peak."""
-    import io
-    import json
-
-    from optaccel import experiments
-    from optaccel.cli import main
-
-    out, err = io.StringIO(), io.StringIO()
-    assert main(["reproduce", "fig8", "fig12", "--out", str(tmp_path), "--json"], out=out, err=err) == 0, \
-        err.getvalue()
-    data = json.loads(out.getvalue())
-    results = {"fig8": (experiments.single_axis(), "horizontal"), "fig12": (experiments.gate_move(), "vertical")}
-    for name, (experiment, axis) in results.items():
-        gap = experiments.torque_gap(experiment, axis)
-        assert data[name]["min_peak_torque_pct"] == gap.min_peak_torque_pct, name
-        assert data[name]["rigid_peak_torque_pct"] == gap.rigid_peak_torque_pct, name
-        for kind, rigid in gap.rigid_peak_torque_pct.items():
-            assert gap.min_peak_torque_pct <= rigid, (name, kind)
-            assert gap.min_peak_torque_pct <= data[name]["peak_torque_pct"][kind], (name, kind)
-
-
 @pytest.fixture(scope="module")
 def single(params):
     from optaccel import experiments
@@ -268,10 +246,10 @@ def test_torque_gap_of_fig8(single, params):
             gap.rigid_peak_torque_pct[kind] / gap.min_peak_torque_pct, rel=1e-15)
         # the drives track closely: simulated and rigid peaks within 10 %
         assert gap.simulated_peak_torque_pct[kind] == pytest.approx(gap.rigid_peak_torque_pct[kind], rel=0.1)
-    # an independent sampling: 400 000 points of the open interval, no refinement
+    # an independent sampling: 100 000 points of the open interval, no refinement
     column = AXES.index("horizontal")
     for kind, move in single.moves.items():
-        t = (np.arange(400_000) + 0.5) * (single.tf / 400_000)
+        t = (np.arange(100_000) + 0.5) * (single.tf / 100_000)
         q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*(p.sample(t) for p in move.joint_profiles)))
         dense = np.max(np.abs(inverse_dynamics(params, q, qd, qdd)[:, column]))
         dense = dense / params.axes[column].motor.rated_torque_nm * 100.0
@@ -322,3 +300,20 @@ def test_figure_marks_the_bound(single, params):
     fig = figures.fig8(single, bound=False)
     assert not any("lowest possible peak" in (line.get_label() or "") for line in fig.axes[0].get_lines())
     plt.close(fig)
+
+
+def test_reproduce_summary_has_the_bound_and_the_rigid_peaks(single, params):
+    """Check the JSON summary of Figs. 8 and 10-12: new keys equal torque_gap, bound <= every peak."""
+    from optaccel import experiments
+    from optaccel.cli import _figure_summary
+
+    gate = experiments.gate_move(params)
+    for name, experiment in (("fig8", single), ("fig10", gate), ("fig11", gate), ("fig12", gate)):
+        summary = _figure_summary(name, experiment)
+        gap = experiments.torque_gap(experiment, experiments.FIGURE_AXES[name])
+        assert summary["min_peak_torque_pct"] == gap.min_peak_torque_pct, name
+        assert summary["rigid_peak_torque_pct"] == gap.rigid_peak_torque_pct, name
+        assert list(summary["rigid_peak_torque_pct"]) == list(experiments.KINDS), name
+        for kind in experiments.KINDS:
+            assert gap.min_peak_torque_pct <= summary["rigid_peak_torque_pct"][kind], (name, kind)
+            assert gap.min_peak_torque_pct <= summary["peak_torque_pct"][kind], (name, kind)

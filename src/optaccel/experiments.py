@@ -643,7 +643,8 @@ def metrics(experiment, params=None):
     return tuple(rows)
 
 
-#: Grid intervals of the lowest-peak time scaling (:mod:`optaccel.torque_bound`) in the experiments.
+#: Grid intervals of the lowest-peak time scaling (:mod:`optaccel.torque_bound`) in the experiments;
+#: the bound comes out about 0.3 % above the continuous infimum (0.2 % at 400, at twice the cost).
 BOUND_GRID_POINTS = 200
 
 #: Time step of the rigid-body torque samples of a move [s] (then refined near the peaks).

@@ -37,9 +37,10 @@ in ``(s'', b)``) to last exactly ``tf``.
 
 **Accuracy.**  ``peak`` is the peak torque of the returned motion at the
 grid nodes, so it is achievable; it exceeds the infimum over all motions
-by a discretisation error of first order in ``1 / GRID_POINTS``, about
-0.1-0.3 % at the default grid on the tests' and the robot's moves (the
-tests show the convergence).  Where the switch from accelerating to
+by a discretisation error of first order in ``1 / GRID_POINTS``: a few
+tenths of a percent at the default grid on the tests' and the robot's
+moves (0.2 % for Fig. 8's at 400 intervals, 0.3 % at 200; the tests show
+the convergence).  Where the switch from accelerating to
 braking falls inside an interval the error is about ``1e-5`` relative
 even for a constant inertia and load.  Between nodes the motion's torque
 stays within the grid's resolution of ``peak``.
