@@ -111,26 +111,34 @@ def test_profile_attains_the_bound_and_meets_the_move():
 
 
 def test_bound_is_below_every_paper_profile_on_seeded_moves():
-    """Check bound <= the peak torque of plan, traditional_t and s_curve of the same move."""
+    """Check bound <= peak of plan, traditional_t, s_curve of the same move; the motion meets the move."""
     rng = np.random.default_rng(11)
-    for _ in range(12):
+    for index in range(16):
         height = rng.uniform(0.2, 2.0) * rng.choice([-1.0, 1.0])
         tf = rng.uniform(0.5, 3.0)
+        mean = height / tf
+        v0, vf = (0.0, 0.0) if index % 2 == 0 else tuple(rng.uniform(0.0, 0.5, 2) * mean)
         j0, j1 = rng.uniform(0.5, 2.0, 2)
         gravity, viscous, coulomb = rng.uniform(-2.0, 2.0), rng.uniform(0.0, 1.0), rng.uniform(0.0, 0.5)
         inertia = lambda q, j0=j0, j1=j1: j0 + j1 * np.sin(q) ** 2  # noqa: E731
         load = (lambda q, qd, g=gravity, c=viscous, k=coulomb:  # noqa: E731
                 g * np.cos(q) + c * qd + k * np.sign(qd))
-        vmax = 3.0 * abs(height) / tf
+        vmax = 3.0 * abs(mean)
         amax = 20.0 * abs(height) / tf ** 2
-        move = dict(vmax=vmax, amax=amax)
-        bound = min_peak_torque(0.0, height, tf, inertia=inertia, load=load, vmax=vmax)
-        case = dict(height=height, tf=tf, j0=j0, j1=j1, gravity=gravity, viscous=viscous, coulomb=coulomb)
+        move = dict(vmax=vmax, amax=amax, v0=v0, vf=vf)
+        case = dict(height=height, tf=tf, v0=v0, vf=vf, j0=j0, j1=j1, gravity=gravity, viscous=viscous,
+                    coulomb=coulomb)
+        bound = min_peak_torque(0.0, height, tf, inertia=inertia, load=load, vmax=vmax, v0=v0, vf=vf)
         for profile in (plan(0.0, height, tf, **move), traditional_t(0.0, height, tf, **move),
                         s_curve(0.0, height, tf, jmax=10.0 * amax / tf, **move)):
             assert bound.peak <= torque_of(profile, inertia, load) * (1.0 + 1e-9), (case, profile)
-        assert torque_of(bound.profile, inertia, load) == pytest.approx(bound.peak, rel=2e-3), case
-        assert bound.profile.peak_velocity <= vmax * (1.0 + 1e-9), case
+        motion = bound.profile
+        assert torque_of(motion, inertia, load) == pytest.approx(bound.peak, rel=2e-3), case
+        assert motion.peak_velocity <= vmax * (1.0 + 1e-9), case
+        assert motion.duration == tf, case
+        position, velocity, _ = motion.sample(np.array([0.0, tf]))
+        np.testing.assert_allclose(position, [0.0, height], atol=1e-12, err_msg=str(case))
+        np.testing.assert_allclose(velocity, [v0, vf], atol=1e-9 * abs(mean), rtol=1e-6, err_msg=str(case))
 
 
 def test_lift_and_descent_under_gravity_have_the_same_bound():
