@@ -32,6 +32,7 @@ parts:
       - file: notebooks/45_optimal_s
       - file: notebooks/42_min_time_and_ruckig
       - file: notebooks/43_speed
+      - file: notebooks/44_torque_limit
   - caption: Reference
     chapters:
       - file: notebooks/report

@@ -15,6 +15,8 @@ Public API:
   (:mod:`optaccel.profiles`);
 * :func:`plan_axes` -- several axes to one duration, time or phase
   synchronised (:mod:`optaccel.synchronization`);
+* :func:`min_peak_torque`, :func:`min_peak_torque_path`, :class:`TorqueBound` -- beyond the
+  paper: the lowest peak torque of a move of given duration (:mod:`optaccel.torque_bound`);
 * :mod:`optaccel.paper` -- the procedure exactly as printed.
 
 Modules by role (one concept each; the developer page of the book says
@@ -47,6 +49,7 @@ from optaccel.optimal_s import plan_s
 from optaccel.planner import BatchPlan, InfeasibleError, feasible_durations, min_time, plan, plan_batch
 from optaccel.profiles import Profile, RampProfile, SProfile, TProfile
 from optaccel.synchronization import plan_axes
+from optaccel.torque_bound import TorqueBound, min_peak_torque, min_peak_torque_path
 
 __version__ = "0.1.0"
 
@@ -66,4 +69,7 @@ __all__ = [
     "RampProfile",
     "SProfile",
     "plan_axes",
+    "min_peak_torque",
+    "min_peak_torque_path",
+    "TorqueBound",
 ]
