@@ -51,7 +51,12 @@ def test_json_schema_is_exact(full_run):
     assert list(data) == ["fig8", "fig9", "fig10", "fig11", "fig12"]
     axes = {"fig8": "horizontal", "fig10": "waist", "fig11": "horizontal", "fig12": "vertical"}
     for name, axis in axes.items():
-        assert set(data[name]) == {"axis", "peak_torque_pct", "min_peak_torque_pct", "rigid_peak_torque_pct"}, name
+        assert set(data[name]) == {"axis", "peak_torque_pct", "min_peak_torque_pct", "rigid_peak_torque_pct",
+                                   "beyond_peak_torque_pct"}, name
+        assert set(data[name]["rigid_peak_torque_pct"]) == KINDS | {"optimal_s"}, name
+        assert set(data[name]["beyond_peak_torque_pct"]) == {"optimal_s"}, name
+        # the bound is below every profile's rigid peak, the paper's and the optimal S
+        assert all(data[name]["min_peak_torque_pct"] <= v for v in data[name]["rigid_peak_torque_pct"].values())
         assert data[name]["axis"] == axis
         peaks = data[name]["peak_torque_pct"]
         assert set(peaks) == KINDS, name

@@ -314,12 +314,18 @@ def test_reproduce_summary_has_the_bound_and_the_rigid_peaks(single, params):
     from optaccel.cli import _figure_summary
 
     gate = experiments.gate_move(params)
-    for name, experiment in (("fig8", single), ("fig10", gate), ("fig11", gate), ("fig12", gate)):
-        summary = _figure_summary(name, experiment)
-        gap = torque_limit.torque_gap(experiment, experiments.FIGURE_AXES[name])
+    beyond_single = experiments.single_axis(params, kinds=experiments.BEYOND_KINDS)
+    beyond_gate = experiments.gate_move(params, kinds=experiments.BEYOND_KINDS)
+    for name, experiment, beyond in (("fig8", single, beyond_single), ("fig10", gate, beyond_gate),
+                                     ("fig11", gate, beyond_gate), ("fig12", gate, beyond_gate)):
+        summary = _figure_summary(name, experiment, beyond)
+        axis = experiments.FIGURE_AXES[name]
+        gap = torque_limit.torque_gap(experiment, axis)
         assert summary["min_peak_torque_pct"] == gap.min_peak_torque_pct, name
-        assert summary["rigid_peak_torque_pct"] == gap.rigid_peak_torque_pct, name
-        assert list(summary["rigid_peak_torque_pct"]) == list(experiments.KINDS), name
+        assert {k: summary["rigid_peak_torque_pct"][k] for k in experiments.KINDS} == gap.rigid_peak_torque_pct, name
+        assert list(summary["rigid_peak_torque_pct"]) == [*experiments.KINDS, "optimal_s"], name
+        assert summary["beyond_peak_torque_pct"] == {"optimal_s": beyond.moves["optimal_s"].peak_torque_pct(axis)}
+        assert gap.min_peak_torque_pct <= summary["rigid_peak_torque_pct"]["optimal_s"], name
         for kind in experiments.KINDS:
             assert gap.min_peak_torque_pct <= summary["rigid_peak_torque_pct"][kind], (name, kind)
             assert gap.min_peak_torque_pct <= summary["peak_torque_pct"][kind], (name, kind)

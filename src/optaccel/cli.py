@@ -288,7 +288,15 @@ def _run_reproduce(args, out, err):
                 _write(path, partial(write_csv, path, figure_table(name, experiment)))
                 data_written.append(path)
             bar.update()
-    summary = {name: _figure_summary(name, results[name if name == "fig8" else "gate"]) for name in names}
+    # beyond the paper: the optimal S of the same moves, simulated apart so the figures keep the paper's three
+    beyond = {}
+    if "fig8" in names:
+        beyond["fig8"] = experiments.single_axis(kinds=experiments.BEYOND_KINDS)
+    if any(name in ("fig10", "fig11", "fig12") for name in names):
+        beyond["gate"] = experiments.gate_move(kinds=experiments.BEYOND_KINDS)
+    summary = {name: _figure_summary(name, results[name if name == "fig8" else "gate"],
+                                     beyond.get(name if name == "fig8" else "gate"))
+               for name in names}
     if args.json:
         _emit(out, json.dumps(summary, allow_nan=False) + "\n")
         return
@@ -306,9 +314,9 @@ def _run_reproduce(args, out, err):
     _emit(out, "".join(lines))
 
 
-def _figure_summary(name, experiment):
+def _figure_summary(name, experiment, beyond=None):
     """The key numbers of one figure, as in the JSON output."""
-    from optaccel.experiments import FIGURE_AXES, KINDS
+    from optaccel.experiments import BEYOND_KINDS, FIGURE_AXES, KINDS
 
     if name == "fig9":
         return {"duration_s": experiment.duration_s,
@@ -317,10 +325,13 @@ def _figure_summary(name, experiment):
 
     axis = FIGURE_AXES[name]
     peaks = experiment.peak_torque_pct() if name == "fig8" else experiment.peak_torque_pct(axis)
-    gap = torque_gap(experiment, axis)
+    profiles = {kind: experiment.moves[kind].joint_profiles for kind in KINDS}
+    profiles.update({kind: beyond.moves[kind].joint_profiles for kind in BEYOND_KINDS})
+    gap = torque_gap(experiment, axis, profiles=profiles)
     return {"axis": axis, "peak_torque_pct": {kind: peaks[kind] for kind in KINDS},
             "min_peak_torque_pct": gap.min_peak_torque_pct,
-            "rigid_peak_torque_pct": {kind: gap.rigid_peak_torque_pct[kind] for kind in KINDS}}
+            "rigid_peak_torque_pct": {kind: gap.rigid_peak_torque_pct[kind] for kind in (*KINDS, *BEYOND_KINDS)},
+            "beyond_peak_torque_pct": {kind: beyond.moves[kind].peak_torque_pct(axis) for kind in BEYOND_KINDS}}
 
 
 def main(argv=None, out=None, err=None):
