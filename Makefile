@@ -1,19 +1,28 @@
 # optaccel — the two commands are `make book` and `make test`; both bootstrap .venv from the lock.
+# `make lab` opens the notebooks in JupyterLab; `make pdf` prints the built book as one PDF.
 SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: book test bench venv lock clean notebooks
+.PHONY: book test bench venv lock clean notebooks lab kernel kernelspec pdf
+
+# The Jupyter kernel that the notebooks' metadata name; every .venv registers it (in the venv:
+# KERNEL_PREFIX=--user registers it for the user's Jupyter instead).
+KERNEL_NAME := optaccel
+KERNEL_DISPLAY := optaccel (.venv)
+KERNEL_PREFIX ?= --sys-prefix
+REGISTER_KERNEL = $(BIN)/python -m ipykernel install $(KERNEL_PREFIX) --name $(KERNEL_NAME) --display-name "$(KERNEL_DISPLAY)"
 
 venv: $(STAMP)
 
 $(STAMP): requirements.lock pyproject.toml
 	@$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "optaccel is locked for Python 3.11, found " + sys.version.split()[0]'
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps -r requirements.lock
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --require-hashes --no-deps -r requirements.lock
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	$(REGISTER_KERNEL)
 	@touch $(STAMP)
 
 # A clean build each time: every notebook runs, no stale page survives.
@@ -28,6 +37,25 @@ test: $(STAMP)
 notebooks: $(STAMP)
 	cd notebooks && for nb in *.ipynb; do ../$(BIN)/jupyter-execute --inplace "$$nb" || exit 1; done
 
+# JupyterLab on the notebooks folder, with the project's kernel; rerun a chapter from there.
+lab: $(STAMP)
+	$(BIN)/jupyter lab notebooks/
+
+kernel: $(STAMP)
+	$(REGISTER_KERNEL)
+
+# Name the project's kernel in every notebook's metadata (run once, then re-execute nothing).
+kernelspec: $(STAMP)
+	$(BIN)/python tools/set_kernelspec.py --name $(KERNEL_NAME) --display-name "$(KERNEL_DISPLAY)" notebooks/*.ipynb
+
+# The whole book as one PDF, printed by headless Chromium from the built pages (toc order);
+# builds the book only if _build/html does not exist yet.
+pdf: $(STAMP) | _build/html/index.html
+	$(BIN)/python tools/book_pdf.py _build/html _build/pdf/optaccel.pdf
+
+_build/html/index.html:
+	$(MAKE) book
+
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_planner.py
 
@@ -35,9 +63,9 @@ bench: $(STAMP)
 lock:
 	rm -rf /tmp/optaccel-lock && $(PYTHON) -m venv /tmp/optaccel-lock
 	/tmp/optaccel-lock/bin/pip install --quiet "setuptools>=75" ".[book,test,lint,lab,pdf]"
-	{ echo "# Exact pins of every package that 'make' installs into .venv (Python 3.11)."; \
-	  echo "# Regenerate with: make lock   (pip freeze --all of a venv made from pyproject's deps)"; \
-	  /tmp/optaccel-lock/bin/pip freeze --all --exclude-editable | grep -vE '^(pip|optaccel)[= ]'; } > requirements.lock
+	/tmp/optaccel-lock/bin/pip freeze --all --exclude-editable | grep -vE '^(pip|optaccel)[= ]' \
+	  | /tmp/optaccel-lock/bin/python tools/hash_lock.py requirements.lock.new
+	mv requirements.lock.new requirements.lock
 
 clean:
 	rm -rf _build $(VENV)
