@@ -4,7 +4,7 @@ author: "the optaccel developers"
 copyright: "2026"
 only_build_toc_files: true
 exclude_patterns: [".venv/*", "_build/*", "README.md", ".pytest_cache/*", "**.ipynb_checkpoints",
-                   "binder/*", "benchmarks/*", "tests/*"]
+                   "binder/*", "benchmarks/*", "tests/*", "tools/*"]
 
 execute:
   execute_notebooks: force   # every build runs every notebook; no cache is taken from the repo
@@ -18,7 +18,9 @@ bibtex_bibfiles:
   - book/references.bib
 
 repository:
-  url: https://github.com/optaccel/optaccel   # assumed location of the public repository
+  # Jupyter Book needs the URL here; the one source is CITATION.cff's repository-code, and
+  # tests/test_reader.py fails if this (or any other file) names another repository.
+  url: https://github.com/optaccel/optaccel
   branch: main
 
 html:
@@ -29,13 +31,14 @@ html:
 launch_buttons:
   binderhub_url: "https://mybinder.org"
   colab_url: "https://colab.research.google.com"
-  notebook_interface: classic
+  notebook_interface: jupyterlab
 
 sphinx:
   local_extensions:
     offline_mathjax: book/_ext
     api_aliases: book/_ext
     page_fixes: book/_ext
+    provenance: book/_ext   # footer of every page, cite page's listings, bibliography labels
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
@@ -45,6 +48,7 @@ sphinx:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     bibtex_reference_style: author_year
+    bibtex_default_style: optaccel_author_year   # list labels as cited: "Zhao et al., n.d."
     numfig: true
     math_numfig: true
     autodoc_member_order: bysource

@@ -6,7 +6,9 @@ The pages are served from a loopback HTTP server, as a reader's would be.
 For each HTML page of ``_build/html`` (the book's chapters, not Sphinx's
 search and index pages): every image has loaded, MathJax has typeset the
 math where the page has any, and the browser console shows no error; a
-screenshot goes to ``_build/screenshots/``.
+screenshot goes to ``_build/screenshots/``.  Layout, as the eye catches it:
+no element is wider than the content column unless a scroll container holds
+it, and no figure image is shown larger than its own pixels.
 
 Outside CI, without Chromium or without a built book, the test skips and
 says why; in CI (``CI=true``) those are failures, since ``.ci/run``
@@ -112,3 +114,59 @@ def test_page_renders(browser, server, page):
     assert not errors, f"{page}: console errors: {errors}"
     name = str(page.relative_to(HTML)).replace("/", "__").removesuffix(".html")
     browser.save_screenshot(str(SHOTS / f"{name}.png"))
+
+
+# Elements of the article wider than the article's column, whose overflow no ancestor inside
+# the column scrolls (overflow-x auto or scroll): they are cut off or spill over the margin.
+# Only the outermost such element is reported; MathJax's inner boxes count through their
+# container.
+OVERFLOW_SCRIPT = """
+const column = document.querySelector('article.bd-article') || document.querySelector('main');
+if (!column) { return ['no content column (article.bd-article or main) on the page']; }
+const box = column.getBoundingClientRect();
+const scrolls = el => ['auto', 'scroll'].includes(getComputedStyle(el).overflowX);
+const found = [];
+for (const el of column.querySelectorAll('*')) {
+  const rect = el.getBoundingClientRect();
+  if (rect.width === 0 || getComputedStyle(el).position === 'fixed') { continue; }
+  if (rect.right <= box.right + 1 && rect.left >= box.left - 1) { continue; }
+  let held = false;
+  for (let up = el.parentElement; up && up !== column; up = up.parentElement) {
+    if (scrolls(up)) { held = true; break; }
+  }
+  if (held || found.some(outer => outer.el.contains(el))) { continue; }
+  const classes = typeof el.className === 'string' && el.className.trim() ?
+                  '.' + el.className.trim().split(/\\s+/).join('.') : '';
+  const what = el.tagName.toLowerCase() + (el.id ? '#' + el.id : '') + classes;
+  found.push({el: el, text: what + ' ' + Math.round(rect.width) + ' px wide, column ' + Math.round(box.width) +
+              ' px: ' + (el.textContent || '').trim().slice(0, 60)});
+}
+return found.map(item => item.text);
+"""
+
+# Raster figure images shown wider than their natural pixel width (blurred); SVG is exempt.
+IMAGE_SCRIPT = """
+const column = document.querySelector('article.bd-article') || document.querySelector('main');
+return Array.from((column || document).querySelectorAll('img'))
+  .filter(i => i.complete && i.naturalWidth > 0 && !/\\.svg(\\?|$)/i.test(i.currentSrc || i.src))
+  .map(i => ({src: (i.currentSrc || i.src).split('/').pop(), natural: i.naturalWidth,
+              shown: i.getBoundingClientRect().width}));
+"""
+
+
+@pytest.mark.parametrize("page", pages() or [None], ids=lambda p: str(p.relative_to(HTML)) if p else "none")
+def test_page_layout(browser, server, page):
+    """Check nothing is wider than the column unscrolled, and no image is upscaled."""
+    browser.get(server + page.relative_to(HTML).as_posix())
+    assert wait_for(browser, "return document.readyState === 'complete'"), page
+    if browser.execute_script("return document.querySelectorAll('.math').length > 0"):
+        wait_for(browser, "return window.MathJax && MathJax.startup && MathJax.startup.promise && "
+                          "document.querySelectorAll('mjx-container').length > 0")
+        browser.execute_async_script("const done = arguments[arguments.length - 1];"
+                                     "MathJax.startup.promise.then(() => done(true));")
+    overflowing = browser.execute_script(OVERFLOW_SCRIPT)
+    upscaled = [image for image in browser.execute_script(IMAGE_SCRIPT) if image["natural"] < image["shown"] - 0.5]
+    problems = [f"wider than the column, not in a scroll container: {item}" for item in overflowing]
+    problems += [f"image shown at {image['shown']:.0f} px from {image['natural']} px: {image['src']}"
+                 for image in upscaled]
+    assert not problems, f"{page.relative_to(HTML)}:\n  " + "\n  ".join(problems)
