@@ -84,3 +84,14 @@ def test_each_paper_figure_is_a_named_figure():
                 names.append(figure["name"])
     paper = sorted((n for n in names if re.fullmatch(r"fig-paper-\d+", n)), key=lambda n: int(n[10:]))
     assert paper == [f"fig-paper-{n}" for n in range(1, 13)], paper
+
+
+def test_provenance_extension_serves_the_footer_and_the_cite_page():
+    """Check provenance is registered and the cite page generates its BibTeX and listing."""
+    assert CONFIG["sphinx"]["local_extensions"].get("provenance") == "book/_ext", CONFIG["sphinx"]
+    assert (ROOT / "book" / "_ext" / "provenance.py").is_file()
+    cite = (ROOT / "book" / "cite.md").read_text()
+    for directive in ("{companion-bibtex}", "{provenance-environment}"):
+        assert f"```{directive}" in cite, directive
+    assert "@misc" not in cite, "book/cite.md: a hand-written BibTeX entry (generate it from CITATION.cff)"
+    assert "make pdf" in cite and "tagged release" in cite, "book/cite.md: PDF or release citation missing"

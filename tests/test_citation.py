@@ -138,6 +138,8 @@ def test_every_built_page_has_the_provenance_footer():
     """Check every built page's footer names the version, a commit and the key packages."""
     for page in built_pages():
         text = page.read_text(encoding="utf-8")
+        if 'http-equiv="Refresh"' in text and "<footer" not in text:
+            continue  # index.html: the redirect to book/intro.html that sphinx-external-toc writes
         footer = re.search(r'<p class="optaccel-provenance">(.*?)</p>', text)
         assert footer, f"{page.name}: no provenance footer"
         assert f"optaccel {optaccel.__version__} · commit " in footer.group(1), (page.name, footer.group(1))

@@ -14,6 +14,8 @@ from pathlib import Path
 import pytest
 from pypdf import PdfReader
 
+import optaccel
+
 ROOT = Path(__file__).resolve().parents[1]
 PDF = ROOT / "_build" / "pdf" / "optaccel.pdf"
 HTML = ROOT / "_build" / "html"
@@ -70,12 +72,37 @@ def test_pdf_has_every_page_and_a_bookmark_per_chapter(pdf):
             assert (0, caption) in outline, (caption, outline)
 
 
+def chapter_text(pdf, name):
+    """The text of one chapter's pages, found by its bookmark."""
+    title = book_pdf.page_title(HTML / f"{name}.html")
+    starts = sorted({pdf.get_destination_page_number(item) for item in flat_items(pdf.outline)} | {len(pdf.pages)})
+    first = next(pdf.get_destination_page_number(item) for item in flat_items(pdf.outline) if item.title == title)
+    last = next(start for start in starts if start > first)
+    return re.sub(r"\s+", " ", " ".join(pdf.pages[i].extract_text() or "" for i in range(first, last)))
+
+
+def flat_items(items):
+    for item in items:
+        if isinstance(item, list):
+            yield from flat_items(item)
+        else:
+            yield item
+
+
+def image_count(page):
+    objects = (page.get("/Resources") or {}).get("/XObject") or {}
+    return sum(1 for value in objects.values() if value.get_object().get("/Subtype") == "/Image")
+
+
 def test_pdf_text_has_the_chapter_titles_figures_and_tables(pdf):
-    """Check chapter titles, the cite page's BibTeX, a table and the images are in the PDF."""
-    text = re.sub(r"\s+", " ", " ".join(page.extract_text() or "" for page in pdf.pages))
-    for needle in ("How to cite", "Bibliography", "optaccel_2026", "Zhao", "Table 1", "Fig."):
-        assert needle in text, f"{needle!r} not found in the PDF text"
-    images = sum(len(page.images) for page in pdf.pages)
+    """Check chapters' text (cite page, Table 1, a figure caption) and every figure image."""
+    assert "How to cite" in chapter_text(pdf, "book/cite") and "optaccel_2026" in chapter_text(pdf, "book/cite")
+    assert "最优加速度的机器人轨迹规划算法研究" in chapter_text(pdf, "book/cite"), "CJK title lost (font?)"
+    assert "Table 1" in chapter_text(pdf, "notebooks/31_control_scheme")
+    assert "Fig." in chapter_text(pdf, "notebooks/32_single_axis")
+    assert "Zhao et al., n.d." in chapter_text(pdf, "book/bibliography")
+    images = sum(image_count(page) for page in pdf.pages)
     figures = sum(len(re.findall(r'<img [^>]*src="[^"]*_images/', (HTML / f"{name}.html").read_text()))
-                  for name, _ in PAGES) if HTML.is_dir() else 1
-    assert images >= figures, f"{images} images in the PDF, {figures} figure images in the built pages"
+                  for name, _ in PAGES)
+    assert images >= figures > 0, f"{images} images in the PDF, {figures} figure images in the built pages"
+    assert f"optaccel {optaccel.__version__} · commit " in pdf.metadata.subject, pdf.metadata

@@ -10,6 +10,7 @@ pdf`` builds it first only when ``_build/html`` is missing.
 
 import argparse
 import functools
+import html
 import http.server
 import re
 import shutil
@@ -29,6 +30,11 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
          "--disable-dev-shm-usage", "--run-all-compositor-stages-before-draw",
          "--virtual-time-budget=20000", "--no-pdf-header-footer"]
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, format, *args):  # noqa: A002 (the base class's signature)
+        pass
 
 
 def toc_pages(toc_path):
@@ -65,9 +71,7 @@ def page_title(html_path):
         The ``<title>`` text before the theme's " — " separator.
     """
     match = re.search(r"<title>(.*?)</title>", html_path.read_text(encoding="utf-8"), re.S)
-    title = match.group(1) if match else html_path.stem
-    for entity, char in (("&amp;", "&"), ("&lt;", "<"), ("&gt;", ">"), ("&#8211;", "–"), ("&#8212;", "—")):
-        title = title.replace(entity, char)
+    title = html.unescape(match.group(1)) if match else html_path.stem
     return re.split(r"\s+[—|-]\s+", title.strip())[0].strip()
 
 
@@ -118,8 +122,7 @@ def build_pdf(html_dir, toc_path, output, chromium=None):
     missing = [name for name, _ in pages if not (html_dir / f"{name}.html").is_file()]
     if missing:
         raise ValueError(f"html_dir: {html_dir} lacks {missing} (run `make book` first)")
-    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(html_dir))
-    handler.log_message = lambda *args: None
+    handler = functools.partial(_QuietHandler, directory=str(html_dir))
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     threading.Thread(target=httpd.serve_forever, daemon=True).start()
     base = f"http://127.0.0.1:{httpd.server_address[1]}/"
@@ -140,7 +143,10 @@ def build_pdf(html_dir, toc_path, output, chromium=None):
                 print(f"{first + 1:4d}  {title}", file=sys.stderr)
     finally:
         httpd.shutdown()
-    writer.add_metadata({"/Title": page_title(html_dir / f"{pages[0][0]}.html")})
+    root = (html_dir / f"{pages[0][0]}.html").read_text(encoding="utf-8")
+    built = re.search(r'<p class="optaccel-provenance">(.*?)</p>', root)  # the page footer (print hides it)
+    writer.add_metadata({"/Title": page_title(html_dir / f"{pages[0][0]}.html"),
+                         "/Subject": html.unescape(built.group(1)) if built else "optaccel book"})
     writer.page_mode = "/UseOutlines"
     output.parent.mkdir(parents=True, exist_ok=True)
     with open(output, "wb") as stream:

@@ -1,5 +1,5 @@
 # hash_lock.py - write requirements.lock: exact pins, each with its sha256 hash
-"""Turn a list of exact pins into the hashed lock file that ``make`` installs.
+"""Turn exact pins into the hashed lock file that ``make`` installs.
 
 Reads ``name==version`` lines (``pip freeze`` output, or an existing lock
 whose hashes are ignored) from standard input, asks pip which file it would

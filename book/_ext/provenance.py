@@ -1,5 +1,5 @@
 # provenance.py - what built each page: version, commit, date, packages; the citation
-"""Sphinx extension: provenance in every page's footer, and the cite page's listings.
+"""Sphinx extension: provenance footer, cite page listings, labels.
 
 * Footer of every page: optaccel's version, the commit (short hash, marked
   ``+dirty`` when tracked files differ from it, and the tag when the commit is
@@ -179,7 +179,11 @@ class CompanionBibtex(Directive):
 
 
 class AuthorYearLabels(BaseLabelStyle):
-    """Labels as the text cites: "Zhao et al., n.d.", "Biagiotti and Melchiorri, 2008"."""
+    """Labels as the text cites them: "Zhao et al., n.d.".
+
+    Two authors are joined by "and" ("Biagiotti and Melchiorri, 2008"),
+    three or more shortened to the first and "et al."; duplicates get a, b.
+    """
 
     def format_labels(self, sorted_entries):
         names = find_plugin("pybtex.style.names", "last")()
