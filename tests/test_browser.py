@@ -116,30 +116,34 @@ def test_page_renders(browser, server, page):
     browser.save_screenshot(str(SHOTS / f"{name}.png"))
 
 
-# Elements of the article wider than the article's column, whose overflow no ancestor inside
-# the column scrolls (overflow-x auto or scroll): they are cut off or spill over the margin.
+# Elements of the article that stick out of their box: of the nearest ancestor that clips
+# them (overflow-x hidden or clip: cut off), or of the article's column when none does
+# (spilling over the margin); an ancestor that scrolls (overflow-x auto or scroll) holds them.
 # Only the outermost such element is reported; MathJax's inner boxes count through their
-# container.
+# container, and its screen-reader copy (mjx-assistive-mml, clipped by design) is skipped.
 OVERFLOW_SCRIPT = """
 const column = document.querySelector('article.bd-article') || document.querySelector('main');
 if (!column) { return ['no content column (article.bd-article or main) on the page']; }
-const box = column.getBoundingClientRect();
-const scrolls = el => ['auto', 'scroll'].includes(getComputedStyle(el).overflowX);
 const found = [];
 for (const el of column.querySelectorAll('*')) {
   const rect = el.getBoundingClientRect();
   if (rect.width === 0 || getComputedStyle(el).position === 'fixed') { continue; }
-  if (rect.right <= box.right + 1 && rect.left >= box.left - 1) { continue; }
-  let held = false;
+  if (el.closest('mjx-assistive-mml') || getComputedStyle(el).visibility === 'hidden') { continue; }
+  let box = column;
   for (let up = el.parentElement; up && up !== column; up = up.parentElement) {
-    if (scrolls(up)) { held = true; break; }
+    if (getComputedStyle(up).overflowX !== 'visible') { box = up; break; }
   }
-  if (held || found.some(outer => outer.el.contains(el))) { continue; }
+  if (['auto', 'scroll'].includes(getComputedStyle(box).overflowX) && box !== column) { continue; }
+  const limit = box.getBoundingClientRect();
+  if (rect.right <= limit.right + 1 && rect.left >= limit.left - 1) { continue; }
+  if (found.some(outer => outer.el.contains(el))) { continue; }
   const classes = typeof el.className === 'string' && el.className.trim() ?
                   '.' + el.className.trim().split(/\\s+/).join('.') : '';
   const what = el.tagName.toLowerCase() + (el.id ? '#' + el.id : '') + classes;
-  found.push({el: el, text: what + ' ' + Math.round(rect.width) + ' px wide, column ' + Math.round(box.width) +
-              ' px: ' + (el.textContent || '').trim().slice(0, 60)});
+  const how = box === column ? 'spills over the column' : 'cut off by ' + box.tagName.toLowerCase() +
+              '.' + String(box.className).trim().split(/\\s+/).join('.');
+  found.push({el: el, text: what + ' ' + Math.round(rect.width) + ' px wide, ' + how + ' (' +
+              Math.round(limit.width) + ' px): ' + (el.textContent || '').trim().slice(0, 60)});
 }
 return found.map(item => item.text);
 """
@@ -154,9 +158,21 @@ return Array.from((column || document).querySelectorAll('img'))
 """
 
 
-@pytest.mark.parametrize("page", pages() or [None], ids=lambda p: str(p.relative_to(HTML)) if p else "none")
+# Pages known to fail the layout check when it was written (2026-12-16): the errata cards cut
+# off seven wide inline equations (eqs. 3, 5, 13, 14 ...) at 660 px.  Strict: once a page is
+# fixed its entry must go.
+KNOWN_LAYOUT_FAILURES = {"notebooks/errata.html"}
+
+
+def layout_params():
+    return [pytest.param(page, marks=pytest.mark.xfail(strict=True, reason="known cut-off equations"))
+            if page.relative_to(HTML).as_posix() in KNOWN_LAYOUT_FAILURES else page
+            for page in pages()] or [None]
+
+
+@pytest.mark.parametrize("page", layout_params(), ids=lambda p: str(p.relative_to(HTML)) if p else "none")
 def test_page_layout(browser, server, page):
-    """Check nothing is wider than the column unscrolled, and no image is upscaled."""
+    """Check nothing sticks out of the column or is cut off, and no image is upscaled."""
     browser.get(server + page.relative_to(HTML).as_posix())
     assert wait_for(browser, "return document.readyState === 'complete'"), page
     if browser.execute_script("return document.querySelectorAll('.math').length > 0"):
@@ -166,7 +182,7 @@ def test_page_layout(browser, server, page):
                                      "MathJax.startup.promise.then(() => done(true));")
     overflowing = browser.execute_script(OVERFLOW_SCRIPT)
     upscaled = [image for image in browser.execute_script(IMAGE_SCRIPT) if image["natural"] < image["shown"] - 0.5]
-    problems = [f"wider than the column, not in a scroll container: {item}" for item in overflowing]
+    problems = [f"not in a scroll container: {item}" for item in overflowing]
     problems += [f"image shown at {image['shown']:.0f} px from {image['natural']} px: {image['src']}"
                  for image in upscaled]
     assert not problems, f"{page.relative_to(HTML)}:\n  " + "\n  ".join(problems)

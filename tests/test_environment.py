@@ -196,9 +196,10 @@ def test_set_kernelspec_changes_only_the_kernelspec(tmp_path):
         set_kernelspec.set_kernelspec(copy, "", "x")
 
 
-def test_make_kernelspec_names_the_makefile_kernel():
+def test_make_kernelspec_names_the_makefile_kernel(tmp_path):
     """Check `make kernelspec` passes the Makefile's kernel name to the script for every notebook."""
-    done = subprocess.run(["make", "-n", "-s", "-C", str(ROOT), "kernelspec", "STAMP=Makefile"],
+    (tmp_path / "stamp").touch()
+    done = subprocess.run(["make", "-n", "-s", "-C", str(ROOT), "kernelspec", f"STAMP={tmp_path / 'stamp'}"],
                           capture_output=True, text=True, timeout=60, check=True)
     words = shlex.split(done.stdout.strip().splitlines()[-1])
     assert words[words.index("--name") + 1] == make_variable("KERNEL_NAME"), done.stdout

@@ -97,7 +97,8 @@ def image_count(page):
 def test_pdf_text_has_the_chapter_titles_figures_and_tables(pdf):
     """Check chapters' text (cite page, Table 1, a figure caption) and every figure image."""
     assert "How to cite" in chapter_text(pdf, "book/cite") and "optaccel_2026" in chapter_text(pdf, "book/cite")
-    assert "最优加速度的机器人轨迹规划算法研究" in chapter_text(pdf, "book/cite"), "CJK title lost (font?)"
+    cite_without_spaces = chapter_text(pdf, "book/cite").replace(" ", "")  # a line may break inside the title
+    assert "最优加速度的机器人轨迹规划算法研究" in cite_without_spaces, "CJK title lost (font?)"
     assert "Table 1" in chapter_text(pdf, "notebooks/31_control_scheme")
     assert "Fig." in chapter_text(pdf, "notebooks/32_single_axis")
     assert "Zhao et al., n.d." in chapter_text(pdf, "book/bibliography")
