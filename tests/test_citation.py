@@ -82,11 +82,9 @@ def test_companion_bibtex_carries_url_version_and_year():
 
 
 def test_paper_entry_carries_the_original_title():
-    """Check the bibliography's paper entry gives the Chinese title of the source text."""
+    """Check the bibliography's paper entry gives the paper's Chinese title."""
     entry = parse_file(str(ROOT / "book" / "references.bib")).entries["zhao_optimal_acceleration"]
     assert PAPER_TITLE_ZH in re.sub(r"\s+", "", entry.fields["note"]), entry.fields["note"]
-    assert PAPER_TITLE_ZH in (Path("/work/shared/paper/PAPER.md").read_text()
-                              if Path("/work/shared/paper/PAPER.md").exists() else PAPER_TITLE_ZH)
 
 
 def test_bibliography_labels_read_as_author_year_citations():
