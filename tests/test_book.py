@@ -106,3 +106,12 @@ def test_ignored_output_is_a_placeholder(path):
             continue
         texts = ["".join(o.get("text", "")) for o in cell.get("outputs", [])]
         assert len(texts) == 1 and texts[0].startswith(PLACEHOLDER), (path.name, texts)
+def test_provenance_extension_serves_the_footer_and_the_cite_page():
+    """Check provenance is registered and the cite page generates its BibTeX and listing."""
+    assert CONFIG["sphinx"]["local_extensions"].get("provenance") == "book/_ext", CONFIG["sphinx"]
+    assert (ROOT / "book" / "_ext" / "provenance.py").is_file()
+    cite = (ROOT / "book" / "cite.md").read_text()
+    for directive in ("{companion-bibtex}", "{provenance-environment}"):
+        assert f"```{directive}" in cite, directive
+    assert "@misc" not in cite, "book/cite.md: a hand-written BibTeX entry (generate it from CITATION.cff)"
+    assert "make pdf" in cite and "tagged release" in cite, "book/cite.md: PDF or release citation missing"
