@@ -207,7 +207,6 @@ def test_make_kernelspec_names_the_makefile_kernel(tmp_path):
     assert words[-1] == "notebooks/*.ipynb", done.stdout
 
 
-@pytest.mark.xfail(strict=True, reason="the lead runs `make kernelspec` after merging; then drop this mark")
 def test_every_notebook_names_the_project_kernel():
     """Check every notebook's metadata names the kernel that `make` registers."""
     name = make_variable("KERNEL_NAME")
