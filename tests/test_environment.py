@@ -158,7 +158,9 @@ def test_binder_registers_the_kernel_that_make_registers():
 def register_kernel(data_dir, stamp):
     """Run `make kernel` with the test's Python as .venv, into a temporary JUPYTER_DATA_DIR."""
     stamp.touch()
-    env = dict(os.environ, JUPYTER_DATA_DIR=str(data_dir))
+    # the user's data directory first, even where .venv already registers the kernel (jupyter_core
+    # prefers the environment's own path inside a virtual environment)
+    env = dict(os.environ, JUPYTER_DATA_DIR=str(data_dir), JUPYTER_PREFER_ENV_PATH="0")
     done = subprocess.run(["make", "-s", "-C", str(ROOT), "kernel", f"BIN={Path(sys.executable).parent}",
                            f"STAMP={stamp}", "KERNEL_PREFIX=--user"],
                           env=env, capture_output=True, text=True, timeout=120)
@@ -184,9 +186,11 @@ def test_set_kernelspec_changes_only_the_kernelspec(tmp_path):
     """Check the kernelspec script on a stored notebook: one key changes, the rest is identical."""
     original = ROOT / "notebooks" / "01_quickstart.ipynb"
     copy = tmp_path / original.name
-    copy.write_text(original.read_text(encoding="utf-8"), encoding="utf-8")
+    stored = json.loads(original.read_text(encoding="utf-8"))
+    stored["metadata"]["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
+    copy.write_text(json.dumps(stored, indent=1, ensure_ascii=False, sort_keys=True) + "\n", encoding="utf-8")
     assert set_kernelspec.set_kernelspec(copy, "optaccel", "optaccel (.venv)") is True
-    before, after = json.loads(original.read_text()), json.loads(copy.read_text())
+    before, after = stored, json.loads(copy.read_text())
     assert after["metadata"]["kernelspec"] == {"display_name": "optaccel (.venv)", "language": "python",
                                                "name": "optaccel"}
     after["metadata"]["kernelspec"] = before["metadata"]["kernelspec"]
