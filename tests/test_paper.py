@@ -5,10 +5,9 @@ import math
 
 import numpy as np
 import pytest
-from test_invariants import integrate_end_state
-
 from optaccel import plan
 from optaccel.paper import plan_as_printed
+from optaccel.profiles import _end_state as integrate_end_state
 
 
 def end_error(profile):

@@ -13,7 +13,6 @@ import time
 import numpy as np
 import pytest
 from conftest import random_moves, row
-from test_invariants import integrate_end_state
 
 from optaccel import InfeasibleError, plan, plan_batch
 from optaccel.paper import (
@@ -25,10 +24,12 @@ from optaccel.paper import (
     plan_as_printed_batch,
     study_moves,
 )
+from optaccel.profiles import _end_state as integrate_end_state
 
-# substrings of the scalar procedure's reasons, by PrintedBatch.reason code
-REASON_TEXT = {1: "non-finite", 2: "exceeds amax", 3: "negative discriminant", 4: "divides by c",
-               5: "no root with", 6: "eq. 15 divides by zero", 7: "outside 0 <= t1 <= t2 < tf"}
+# substrings of the scalar procedure's reasons, by PrintedBatch.reason
+REASON_TEXT = dict(zip(PRINTED_REASONS[1:8], (
+    "non-finite", "exceeds amax", "negative discriminant", "divides by c", "no root with",
+    "eq. 15 divides by zero", "outside 0 <= t1 <= t2 < tf")))
 
 
 def assert_batch_matches_scalar(move, n):
@@ -39,11 +40,11 @@ def assert_batch_matches_scalar(move, n):
         assert scalar.branch == ("A" if batch.case_a[i] else "B"), m
         assert scalar.equation == str(batch.equation[i]), m
         if scalar.profile is None:
-            code = int(batch.reason[i])
-            assert code in REASON_TEXT and REASON_TEXT[code] in scalar.reason, (m, scalar.reason, code)
+            reason = batch.reason[i]
+            assert reason in REASON_TEXT and REASON_TEXT[reason] in scalar.reason, (m, scalar.reason, reason)
             assert np.isnan([batch.t1[i], batch.t2[i], batch.a[i], batch.vc[i]]).all(), m
         else:
-            assert batch.reason[i] == 0, (m, PRINTED_REASONS[batch.reason[i]])
+            assert batch.reason[i] == "profile", (m, batch.reason[i])
             p = scalar.profile
             np.testing.assert_allclose([batch.t1[i], batch.t2[i], batch.a[i], batch.vc[i]],
                                        [p.t1, p.t2, p.a, p.vc], rtol=1e-12, atol=0, err_msg=str(m))
@@ -67,8 +68,9 @@ def test_batch_reference_values_and_invalid_rows():
     # eq. 11: a = 4/tf^2 D = 1; eq. 13 printed: t1 = sqrt(2)/2; eq. 15: t1 = 1/3, a = 4.5
     np.testing.assert_allclose(batch.a[:3], [1.0, 1 / (math.sqrt(2) - 2), 4.5], rtol=1e-15)
     np.testing.assert_allclose(batch.t1[:3], [1.0, math.sqrt(2) / 2, 1 / 3], rtol=1e-15)
-    assert PRINTED_REASONS[batch.reason[3]].startswith("eq. 15 gives")  # a triangle sent to Case B
-    assert PRINTED_REASONS[batch.reason[4]] == "invalid input"
+    assert batch.reason[3].startswith("eq. 15 gives")  # a triangle sent to Case B
+    assert batch.reason[4] == "invalid input"
+    assert set(batch.reason) <= set(PRINTED_REASONS) and batch.reason.dtype == object
     assert list(batch.has_profile) == [True, True, True, False, False]
     assert plan_as_printed_batch(0.0, np.ones((3, 1)), np.ones(4), vmax=2.0, amax=1.0).a.shape == (3, 4)
 

@@ -56,6 +56,7 @@ from optaccel.dynamics import joint_to_motor, load_torque, reflected_inertia, tr
 from optaccel.kinematics import check_strokes, forward_kinematics, inverse_kinematics
 from optaccel.parameters import AXES, load_parameters
 from optaccel.planner import InfeasibleError, min_time, plan
+from optaccel.profiles import SegmentedProfile
 from optaccel.servo import drive_tunings, plant_inertia, simulate_axes
 
 __all__ = [
@@ -178,60 +179,6 @@ def plan_profile(kind, theta0, thetaf, tf, limits, *, v0=0.0, vf=0.0):
     if kind == "s_curve":
         return s_curve(theta0, thetaf, tf, jmax=limits.jmax, **bounds)
     raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
-
-
-@dataclass(frozen=True)
-class SegmentedProfile:
-    """Profiles one after the other, a joint's move through via points.
-
-    Offers the :class:`optaccel.profiles.Profile` interface.
-
-    Attributes
-    ----------
-    segments : tuple of Profile
-        Each segment's profile, in its own time from 0.
-    """
-
-    segments: tuple
-
-    @property
-    def starts(self):
-        """Start time of each segment [s]."""
-        return np.concatenate(([0.0], np.cumsum([s.duration for s in self.segments])[:-1]))
-
-    @property
-    def duration(self):
-        """Total duration [s]."""
-        return float(sum(s.duration for s in self.segments))
-
-    @property
-    def peak_velocity(self):
-        """Largest ``|velocity|`` of any segment."""
-        return max(s.peak_velocity for s in self.segments)
-
-    @property
-    def peak_acceleration(self):
-        """Largest ``|acceleration|`` of any segment."""
-        return max(s.peak_acceleration for s in self.segments)
-
-    @property
-    def peak_jerk(self):
-        """Largest ``|jerk|`` of any segment (infinite where an acceleration jumps)."""
-        return max(s.peak_jerk for s in self.segments)
-
-    def sample(self, t):
-        """Position, velocity and acceleration at times ``t`` in ``[0, duration]`` [s]."""
-        t = np.asarray(t, dtype=float)
-        starts = self.starts
-        index = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
-        out = [np.empty_like(t) for _ in range(3)]
-        for k, segment in enumerate(self.segments):
-            mask = index == k
-            if mask.any():
-                local = np.clip(t[mask] - starts[k], 0.0, segment.duration)
-                for array, values in zip(out, segment.sample(local)):
-                    array[mask] = values
-        return tuple(out)
 
 
 def _sample_then_rest(profile, t):

@@ -32,8 +32,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from optaccel.planner import _check_move, plan_batch
-from optaccel.profiles import TProfile
+from optaccel.planner import (
+    _broadcast_moves,
+    _check_move,
+    _chunk_of,
+    _distinct,
+    _valid_moves,
+    plan_batch,
+)
+from optaccel.profiles import TProfile, _end_state
 
 __all__ = ["PrintedResult", "plan_as_printed", "PrintedBatch", "plan_as_printed_batch",
            "PRINTED_REASONS", "STUDY_GROUPS", "STUDY_RTOL", "study_moves", "FailureKind",
@@ -65,23 +72,41 @@ class PrintedResult:
 def plan_as_printed(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
     """Run the paper's Sec. 2 procedure as printed; see the module docstring.
 
-    Parameters are those of :func:`optaccel.plan`.  Returns a
-    :class:`PrintedResult`; never raises for a move the procedure cannot
-    plan (``reason`` says why), only for invalid input (``ValueError``).
+    Parameters
+    ----------
+    theta0, thetaf : float
+        Start and end position (joint units, e.g. rad or m).
+    tf : float
+        Duration of the move [s], > 0.
+    vmax, amax : float
+        Velocity and acceleration limits (> 0), units per s and per s**2.
+    v0, vf : float, optional
+        Start and end velocity, ``|v0|, |vf| <= vmax``.  Default 0.
+
+    Returns
+    -------
+    PrintedResult
+        Never raises for a move the procedure cannot plan (``reason`` says
+        why), only for invalid input (``ValueError``, as :func:`optaccel.plan`:
+        the same rule decides what a valid move is).
     """
-    theta0, thetaf, tf, vmax, amax, v0, vf = _check_move(theta0, thetaf, tf, vmax, amax, v0, vf)
-    if v0 + 0.5 * amax * tf <= vmax:
-        return _case_a(theta0, thetaf, tf, amax, v0, vf)
-    return _case_b(theta0, thetaf, tf, vmax, amax, v0, vf)
+    move = _check_move(theta0, thetaf, tf, vmax, amax, v0, vf)
+    # numpy scalars: IEEE arithmetic (an overflow gives inf, 1/0 gives inf)
+    # as in plan_as_printed_batch, where Python floats would raise
+    theta0, thetaf, tf, vmax, amax, v0, vf = (np.float64(x) for x in move)
+    with np.errstate(all="ignore"):
+        if v0 + 0.5 * amax * tf <= vmax:
+            return _case_a(theta0, thetaf, tf, amax, v0, vf)
+        return _case_b(theta0, thetaf, tf, vmax, amax, v0, vf)
 
 
 def _result(branch, equation, theta0, thetaf, tf, v0, vf, t1, t2, a, amax):
     if not (math.isfinite(a) and math.isfinite(t1) and math.isfinite(t2)):
         return PrintedResult(branch, equation, None, f"eq. {equation} gives a non-finite value")
     if abs(a) > amax:
-        return PrintedResult(branch, equation, None,
-                             f"|a| = {abs(a):.6g} exceeds amax = {amax:.6g}")
-    profile = TProfile(theta0, thetaf, tf, v0, vf, t1, t2, a, v0 + a * t1,
+        needed, limit = _distinct(float(abs(a)), float(amax), 6)
+        return PrintedResult(branch, equation, None, f"|a| = {needed} exceeds amax = {limit}")
+    profile = TProfile(*(float(x) for x in (theta0, thetaf, tf, v0, vf, t1, t2, a, v0 + a * t1)),
                        "triangle" if t1 == t2 else "trapezoid")
     return PrintedResult(branch, equation, profile, None)
 
@@ -125,8 +150,8 @@ def _case_b(theta0, thetaf, tf, vmax, amax, v0, vf):
     return _result("B", "15", theta0, thetaf, tf, v0, vf, t1, t2, a, amax)
 
 
-#: Why the printed procedure gives no profile, as :attr:`PrintedBatch.reason`
-#: codes; code 0 means it gives one.
+#: The values of :attr:`PrintedBatch.reason`: ``"profile"`` where the printed
+#: procedure gives one, else why it gives none.
 PRINTED_REASONS = (
     "profile",
     "an equation gives a non-finite value",
@@ -151,8 +176,12 @@ class PrintedBatch:
     equation : ndarray of int
         The equation that produced the numbers: 11, 13 or 15 (0 for an
         invalid row).
-    reason : ndarray of int
-        Index into :data:`PRINTED_REASONS`; 0 where there is a profile.
+    reason : ndarray of str (object)
+        One of the strings of :data:`PRINTED_REASONS` per row:
+        ``"profile"`` where there is a profile, ``"invalid input"`` where
+        :func:`plan_as_printed` raises ``ValueError``.  The convention of
+        :attr:`optaccel.planner.BatchPlan.case`: one status string per row
+        from a documented tuple.
     t1, t2, a, vc : ndarray of float
         The profile; NaN where there is none.
     """
@@ -168,7 +197,7 @@ class PrintedBatch:
     @property
     def has_profile(self):
         """Boolean array, True where the procedure returns a profile."""
-        return self.reason == 0
+        return self.reason == PRINTED_REASONS[0]
 
 
 def plan_as_printed_batch(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
@@ -176,20 +205,46 @@ def plan_as_printed_batch(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
 
     The same arithmetic in the same order as the scalar procedure, so that
     both give the same branch, equation, verdict and numbers row by row.
-    Never raises: invalid rows get reason ``"invalid input"``.
+    Never raises for a row: invalid rows (those for which
+    :func:`plan_as_printed` raises) get reason ``"invalid input"``.
+
+    Parameters
+    ----------
+    theta0, thetaf : array_like of float
+        Start and end positions (joint units, e.g. rad or m).
+    tf : array_like of float
+        Durations of the moves [s].
+    vmax, amax : array_like of float
+        Velocity and acceleration limits, units per s and per s**2.
+    v0, vf : array_like of float, optional
+        Start and end velocities.  Default 0.
 
     Returns
     -------
     PrintedBatch
         Arrays of the broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        An input that is not real numbers, as for :func:`optaccel.plan_batch`.
     """
-    arrays = np.broadcast_arrays(*(np.asarray(x, dtype=float)
-                                   for x in (theta0, thetaf, tf, vmax, amax, v0, vf)))
-    theta0, thetaf, tf, vmax, amax, v0, vf = (np.array(x) for x in arrays)
+    case_a, equation, reason, t1, t2, a, vc = _printed_batch(theta0, thetaf, tf, vmax, amax, v0, vf)
+    return PrintedBatch(case_a, equation, _REASON_OBJECTS[reason], t1, t2, a, vc)
+
+
+_REASON_OBJECTS = np.array(PRINTED_REASONS, dtype=object)
+_INVALID = PRINTED_REASONS.index("invalid input")
+
+
+def _printed_batch(theta0, thetaf, tf, vmax, amax, v0, vf):
+    """:func:`plan_as_printed_batch` with the reasons as indices into :data:`PRINTED_REASONS`."""
+    arrays, shape = _broadcast_moves(theta0, thetaf, tf, vmax, amax, v0, vf)
+    everything = slice(0, math.prod(shape))
+    theta0, thetaf, tf, vmax, amax, v0, vf = (_chunk_of(x, shape, everything).reshape(shape)
+                                              for x in arrays)
     with np.errstate(all="ignore"):
-        valid = (np.isfinite(theta0) & np.isfinite(thetaf) & np.isfinite(tf) & (tf > 0)
-                 & np.isfinite(vmax) & (vmax > 0) & np.isfinite(amax) & (amax > 0)
-                 & (np.abs(v0) <= vmax) & (np.abs(vf) <= vmax))
+        valid = _valid_moves(theta0, thetaf, tf, vmax, amax, v0, vf)
         case_a = v0 + 0.5 * amax * tf <= vmax
         equal = vf == v0
         # Case A, eq. 11
@@ -226,12 +281,12 @@ def plan_as_printed_batch(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
         # the checks of the scalar _result, in its order
         finite = np.isfinite(a) & np.isfinite(t1) & np.isfinite(t2)
         reason = np.where(reason == 0, np.where(~finite, 1, np.where(np.abs(a) > amax, 2, 0)), reason)
-        reason = np.where(valid, reason, 8)
+        reason = np.where(valid, reason, _INVALID)
         equation = np.where(valid, equation, 0)
         none = reason != 0
         t1, t2, a = (np.where(none, np.nan, x) for x in (t1, t2, a))
         vc = v0 + a * t1
-    return PrintedBatch(case_a & valid, equation, reason, t1, t2, a, vc)
+    return case_a & valid, equation, reason, t1, t2, a, vc
 
 
 #: Groups of :func:`study_moves` by boundary velocities.
@@ -450,27 +505,28 @@ def compare_with_corrected(n=1_000_000, seed=31415):
     for start in range(0, n, _STUDY_CHUNK):
         part = slice(start, min(n, start + _STUDY_CHUNK))
         move = {k: v[part] for k, v in moves.items()}
-        printed = plan_as_printed_batch(**move)
+        printed_case_a, printed_equation, printed_reason, *printed = _printed_batch(**move)
+        printed_t1, printed_t2, printed_a, printed_vc = printed
         corrected = plan_batch(**move)
-        ok, shown = corrected.feasible, printed.has_profile
+        ok, shown = corrected.feasible, printed_reason == 0
         feasible[part], has_profile[part] = ok, shown
-        equation[part], reason[part], case_a[part] = printed.equation, printed.reason, printed.case_a
+        equation[part], reason[part], case_a[part] = printed_equation, printed_reason, printed_case_a
         decelerate_first[part] = corrected.a < 0
         triangle[part] = ok & (corrected.case == "triangle")
         with np.errstate(invalid="ignore"):
-            fails["other branch"][part] = ok & (printed.case_a != triangle[part])
+            fails["other branch"][part] = ok & (printed_case_a != triangle[part])
             fails["limit broken"][part] = shown & (
-                (np.abs(printed.vc) > move["vmax"] * (1 + STUDY_RTOL))
-                | (np.abs(printed.a) > move["amax"] * (1 + STUDY_RTOL)))
-            theta_end, v_end = _end_state(move["theta0"], move["v0"], move["tf"],
-                                          printed.t1, printed.t2, printed.a)
+                (np.abs(printed_vc) > move["vmax"] * (1 + STUDY_RTOL))
+                | (np.abs(printed_a) > move["amax"] * (1 + STUDY_RTOL)))
+            theta_end, v_end, _ = _end_state(move["theta0"], move["v0"], move["tf"],
+                                             printed_t1, printed_t2, printed_a)
             scale = np.abs(move["theta0"]) + np.abs(move["thetaf"]) + move["vmax"] * move["tf"]
             fails["boundary broken"][part] = shown & (
                 (np.abs(theta_end - move["thetaf"]) > STUDY_RTOL * scale)
                 | (np.abs(v_end - move["vf"]) > STUDY_RTOL * move["vmax"]))
             fails["feasible missed"][part] = ok & ~shown
             fails["larger acceleration"][part] = ok & shown & (
-                np.abs(printed.a) > np.abs(corrected.a) * (1 + STUDY_RTOL))
+                np.abs(printed_a) > np.abs(corrected.a) * (1 + STUDY_RTOL))
     # where each kind can occur
     eligible = {"other branch": feasible, "limit broken": has_profile,
                 "boundary broken": has_profile, "feasible missed": feasible,
@@ -515,11 +571,3 @@ def _reason_label(equation, reason):
     text = PRINTED_REASONS[reason]
     return text if text.startswith(f"eq. {equation}") else f"eq. {equation}: {text}"
 
-
-def _end_state(theta0, v0, tf, t1, t2, a):
-    """End position and velocity, the three phases integrated."""
-    vc = v0 + a * t1
-    theta1 = theta0 + v0 * t1 + 0.5 * a * t1 * t1
-    theta2 = theta1 + vc * (t2 - t1)
-    last = tf - t2
-    return theta2 + vc * last - 0.5 * a * last * last, vc - a * last

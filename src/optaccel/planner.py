@@ -49,6 +49,7 @@ from optaccel.profiles import TProfile
 __all__ = [
     "InfeasibleError",
     "BatchPlan",
+    "BATCH_CASES",
     "plan",
     "plan_batch",
     "feasible_durations",
@@ -61,7 +62,16 @@ __all__ = [
 LIMIT_RTOL = 1e-12
 
 _CASE_NAMES = ("triangle", "trapezoid", "infeasible", "invalid")
-_FLOAT_MIN = sys.float_info.min
+_FLOAT_MIN = sys.float_info.min  # 2**-1022, the smallest normal double
+#: Upper end of the range of a time or a velocity (2**1000).  The formulas
+#: add or double velocities (``v0 + vf``, ``vf - v0``, ``vmax - v0``,
+#: ``2*w``), add times (the shortest time is at most ``|D|/vmax +
+#: 4*vmax/amax``) and multiply ``amax`` by ``1 + LIMIT_RTOL``: below this
+#: bound none of them can overflow.
+_SCALE_MAX = 2.0 ** 1000
+_INF = math.inf
+_UNITS = "express the move in other units"
+_NAMES = ("theta0", "thetaf", "tf", "vmax", "amax", "v0", "vf")
 
 
 class InfeasibleError(ValueError):
@@ -70,13 +80,18 @@ class InfeasibleError(ValueError):
     Attributes
     ----------
     limit : str
-        ``"velocity"`` or ``"acceleration"``: the limit that cannot be met.
+        The limit that cannot be met: ``"velocity"`` (the mean velocity
+        ``|thetaf - theta0|/tf`` reaches ``vmax``) or ``"acceleration"``
+        (the smallest ``|a|`` exceeds ``amax``), from :func:`plan`; or
+        ``"jerk"``, from the S curve of :mod:`optaccel.comparators`, where
+        the jerk limit together with the other two makes ``tf`` too short.
     min_time : float
         The shortest ``tf`` [s] for which the same move is feasible
         (closed form, see :func:`feasible_durations`).
     next_time : float
-        The shortest feasible ``tf >= `` the requested one [s]; larger than
-        ``min_time`` only when ``tf`` falls in a blocked interval.
+        The shortest feasible ``tf`` [s] that is at least the requested
+        one; larger than ``min_time`` only when ``tf`` falls in a blocked
+        interval.
     """
 
     def __init__(self, message, *, limit, min_time, next_time):
@@ -86,42 +101,159 @@ class InfeasibleError(ValueError):
         self.next_time = next_time
 
 
-def _check_move(theta0, thetaf, tf, vmax, amax, v0, vf, _inf=math.inf, _min=sys.float_info.min):
-    """Validate a move; return it as floats or raise ValueError naming the argument."""
-    try:
-        move = (float(theta0), float(thetaf), float(tf), float(vmax), float(amax), float(v0), float(vf))
-    except (TypeError, ValueError):
-        move = None
-    if move is not None:
-        theta0, thetaf, tf, vmax, amax, v0, vf = move
-        # NaN fails every comparison, so this one test admits only valid moves
-        if (-_inf < theta0 < _inf and -_inf < thetaf < _inf and _min <= tf < _inf
-                and _min <= vmax < _inf and _min <= amax < _inf and abs(v0) <= vmax and abs(vf) <= vmax
-                and -_inf < thetaf - theta0 < _inf):
-            return move
-    _explain_invalid(dict(theta0=theta0, thetaf=thetaf, tf=tf, vmax=vmax, amax=amax, v0=v0, vf=vf))
+def _valid_moves(theta0, thetaf, tf, vmax, amax, v0, vf):
+    """The rule of a valid move, for floats (-> bool) or arrays (-> bool array).
+
+    Written with operators only, so that the scalar and the vectorised
+    callers share it.  NaN fails every comparison, so NaN anywhere makes
+    the move invalid.  Beyond finiteness and the signs, it keeps every
+    time scale of the move -- ``tf``, the ramp time ``vmax/amax`` and the
+    cruise time ``|thetaf - theta0|/vmax`` (this one may be as small as
+    it likes) -- and every velocity between the smallest normal double and
+    :data:`_SCALE_MAX`: there no intermediate of :func:`_solve` or
+    :func:`_feasible_intervals` overflows, the shortest time (at most
+    ``|D|/vmax + 4*vmax/amax``) is finite, and the quotient that they
+    divide by (``vmax/amax``) does not underflow to zero.
+    """
+    distance = abs(thetaf - theta0)  # finite only if theta0 and thetaf are
+    # a zero divisor fails the rule anyway; "+ (x == 0)" keeps a float
+    # division from raising ZeroDivisionError, and works on arrays alike
+    ramp_time = vmax / (amax + (amax == 0.0))
+    cruise_time = distance / (vmax + (vmax == 0.0))
+    return ((distance < _INF) & (tf >= _FLOAT_MIN) & (tf <= _SCALE_MAX)
+            & (vmax >= _FLOAT_MIN) & (vmax <= _SCALE_MAX)
+            & (amax >= _FLOAT_MIN) & (amax <= _SCALE_MAX)
+            & (abs(v0) <= vmax) & (abs(vf) <= vmax)
+            & (ramp_time >= _FLOAT_MIN) & (ramp_time <= _SCALE_MAX)
+            & (cruise_time <= _SCALE_MAX))
 
 
 def _explain_invalid(values):
-    """Raise the ValueError that names the first invalid argument."""
+    """Raise the ValueError naming the first reason why :func:`_valid_moves` fails.
+
+    ``values`` maps each argument name to its float value; the checks run in
+    the order of the rule, so the message names the first bad argument.
+    """
     for name, value in values.items():
-        try:
-            number = float(value)
-        except (TypeError, ValueError):
-            raise ValueError(f"{name} must be a real number, got {value!r}") from None
-        if not math.isfinite(number):
+        if not math.isfinite(value):
             raise ValueError(f"{name} must be finite, got {value!r}")
-        values[name] = number
     for name in ("tf", "vmax", "amax"):
-        if values[name] <= 0.0:
-            raise ValueError(f"{name} must be > 0, got {values[name]!r}")
-        if values[name] < sys.float_info.min:
-            raise ValueError(f"{name} = {values[name]!r} is below the smallest normal double "
-                             f"({sys.float_info.min:.3g}); express the move in other units")
+        value = values[name]
+        if value <= 0.0:
+            raise ValueError(f"{name} must be > 0, got {value!r}")
+        if value < _FLOAT_MIN:
+            raise ValueError(f"{name} = {value!r} is below the smallest normal double "
+                             f"({_FLOAT_MIN:.3g}); {_UNITS}")
+        if value > _SCALE_MAX:
+            raise ValueError(f"{name} = {value!r} exceeds {_SCALE_MAX:.3g}: a sum of such "
+                             f"numbers overflows double precision; {_UNITS}")
     for name in ("v0", "vf"):
         if abs(values[name]) > values["vmax"]:
             raise ValueError(f"|{name}| = {abs(values[name])!r} exceeds vmax = {values['vmax']!r}")
-    raise ValueError("thetaf - theta0 overflows double precision; express the move in other units")
+    distance = values["thetaf"] - values["theta0"]
+    if not math.isfinite(distance):
+        raise ValueError(f"thetaf - theta0 overflows double precision; {_UNITS}")
+    ramp_time = values["vmax"] / values["amax"]
+    if not _FLOAT_MIN <= ramp_time <= _SCALE_MAX:
+        raise ValueError(f"the ramp time vmax/amax = {ramp_time!r} s lies outside "
+                         f"[{_FLOAT_MIN:.3g}, {_SCALE_MAX:.3g}] s; {_UNITS}")
+    cruise_time = abs(distance) / values["vmax"]
+    if not cruise_time <= _SCALE_MAX:
+        raise ValueError(f"the cruise time |thetaf - theta0|/vmax = {cruise_time!r} s exceeds "
+                         f"{_SCALE_MAX:.3g} s; {_UNITS}")
+    raise AssertionError(f"_explain_invalid found no fault in {values}")  # pragma: no cover
+
+
+_NOT_REAL = (str, bytes, bytearray, bool, np.bool_, complex, np.complexfloating, np.ndarray)
+
+
+def _describe(value):
+    text = repr(value)
+    return text if len(text) <= 60 else f"{text[:57]}..."
+
+
+def _real(name, value):
+    """``value`` as a float, or a ValueError naming ``name``.
+
+    Accepts int, float, numpy real scalars and 0-d real arrays, and objects
+    with ``__float__``; refuses str, bytes, bool, complex, masked and
+    non-scalar arrays (``float()`` would accept some of them silently).
+    """
+    if isinstance(value, _NOT_REAL):
+        if not (isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "fiu"
+                and not isinstance(value, np.ma.MaskedArray)):
+            raise ValueError(f"{name} must be a real number, got {_describe(value)}")
+    try:
+        return float(value)
+    except OverflowError:
+        raise ValueError(f"{name} = {_describe(value)} is beyond double precision; {_UNITS}") from None
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number, got {_describe(value)}") from None
+
+
+def _check_move(theta0, thetaf, tf, vmax, amax, v0, vf):
+    """Validate a move; return it as floats or raise ValueError naming the argument."""
+    if (type(theta0) is float and type(thetaf) is float and type(tf) is float
+            and type(vmax) is float and type(amax) is float and type(v0) is float
+            and type(vf) is float):  # the fast path: float() would change nothing
+        move = (theta0, thetaf, tf, vmax, amax, v0, vf)
+    else:
+        move = tuple(_real(name, value) for name, value in
+                     zip(_NAMES, (theta0, thetaf, tf, vmax, amax, v0, vf)))
+    if _valid_moves(*move):
+        return move
+    _explain_invalid(dict(zip(_NAMES, move)))
+
+
+def _real_array(name, value):
+    """``value`` as a numpy array of a real dtype (not yet float), or a ValueError."""
+    if isinstance(value, np.ma.MaskedArray):
+        raise ValueError(f"{name} must not be a masked array: plan_batch would plan its masked rows")
+    if isinstance(value, (str, bytes, bytearray, bool, np.bool_, complex, np.complexfloating)):
+        raise ValueError(f"{name} must be real numbers, got {_describe(value)}")
+    array = np.asarray(value)
+    kind = array.dtype.kind
+    if kind in "fiu":
+        return array
+    if kind == "O":  # e.g. Fraction, Decimal or very large ints: one at a time
+        flat = [_real_or_inf(name, x) for x in array.reshape(-1)]
+        return np.array(flat, dtype=float).reshape(array.shape)
+    raise ValueError(f"{name} must be real numbers, got an array of dtype {array.dtype}")
+
+
+def _real_or_inf(name, value):
+    try:
+        return _real(name, value)
+    except ValueError:
+        if isinstance(value, int) and not isinstance(value, bool):
+            return math.copysign(_INF, value)  # beyond double precision: an invalid row
+        raise
+
+
+def _broadcast_moves(theta0, thetaf, tf, vmax, amax, v0, vf):
+    """The batch preamble: the seven inputs checked, and their broadcast shape.
+
+    Returns ``(arrays, shape)``: each input as a numpy array of a real dtype,
+    not broadcast and not copied (a scalar stays a 0-d array), so that a
+    caller can broadcast chunk by chunk with :func:`_chunk_of`.
+    """
+    arrays = tuple(_real_array(name, value) for name, value in
+                   zip(_NAMES, (theta0, thetaf, tf, vmax, amax, v0, vf)))
+    return arrays, np.broadcast_shapes(*(x.shape for x in arrays))
+
+
+def _chunk_of(array, shape, part):
+    """Rows ``part`` (a slice of the flattened broadcast shape) of ``array``, as floats.
+
+    A scalar is broadcast to the chunk only, a full-size contiguous array is
+    sliced without a copy, and any other array copies only the chunk.
+    """
+    count = part.stop - part.start
+    if array.size == 1:
+        return np.full(count, float(array.reshape(-1)[0]))
+    if array.shape == shape and array.flags.c_contiguous:
+        return np.asarray(array.reshape(-1)[part], dtype=float)
+    return np.asarray(np.broadcast_to(array, shape).flat[part], dtype=float)
 
 
 def _solve(distance, tf, v0, vf, vmax):
@@ -155,11 +287,15 @@ def _solve(distance, tf, v0, vf, vmax):
     r, f = rise / scale, fall / scale
     ramp_time = 2.0 * tf * (margin / scale) / (r * r + f * f)
     t1 = ramp_time * r
-    return sign * (scale / ramp_time), t1, max(t1, tf - ramp_time * f), sign * vmax
+    # ramp_time >= tf * 2**-55 underflows to 0 only for tf near 2**-1022,
+    # where |a| >= vmax * 2**1022 >= amax: an infinite a reports that
+    a = scale / ramp_time if ramp_time > 0.0 else _INF
+    return sign * a, t1, max(t1, tf - ramp_time * f), sign * vmax
 
 
 _RANGE_MESSAGE = ("the move's acceleration lies outside double precision (below {:.3g}); "
                   "express the move in other units")
+_NOT_FINITE_MESSAGE = "the profile is not finite in double precision; express the move in other units"
 
 
 def _classify(distance, tf, vmax, amax, v0, vf):
@@ -168,15 +304,20 @@ def _classify(distance, tf, vmax, amax, v0, vf):
     Code 0 triangle, 1 trapezoid, 2 infeasible (``solution`` is what
     :func:`_solve` returned), 3 not representable: the acceleration
     underflows to a subnormal or to zero although the move is not at
-    constant velocity (then position and time would lose their precision).
+    constant velocity (then position and time would lose their precision),
+    or a field of the profile is not finite (the final check: no profile
+    with a NaN or an infinity leaves the planner).
     """
     solution = _solve(distance, tf, v0, vf, vmax)
     if solution is None or abs(solution[0]) > amax * (1.0 + LIMIT_RTOL):
         return 2, solution
-    a = abs(solution[0])
+    a, t1, t2, vc = solution
+    if not math.isfinite(a + t1 + t2 + vc):  # each is below 2**1000: the sum cannot overflow
+        return 3, solution
+    a = abs(a)
     if a < _FLOAT_MIN and (a > 0.0 or distance / tf != 0.5 * (v0 + vf) or v0 != vf):
         return 3, solution
-    return (0 if solution[1] == solution[2] else 1), solution
+    return (0 if t1 == t2 else 1), solution
 
 
 def plan(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
@@ -205,37 +346,57 @@ def plan(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
         No profile of this shape meets the limits in ``tf``; the message
         names the limit and the shortest feasible time.
     ValueError
-        Invalid input (non-finite, ``tf, vmax, amax <= 0``,
-        ``|v0|`` or ``|vf| > vmax``), naming the argument.
+        Invalid input, naming the argument: not a real number (str, bytes,
+        bool, complex and arrays are refused), not finite, ``tf, vmax,
+        amax <= 0``, ``|v0|`` or ``|vf| > vmax``; or a move beyond double
+        precision ("express the move in other units"): a time scale
+        (``tf``, ``vmax/amax``, ``|thetaf - theta0|/vmax``) or a velocity
+        outside ``[2**-1022, 2**1000]``, or an acceleration that underflows.
     """
     theta0, thetaf, tf, vmax, amax, v0, vf = _check_move(theta0, thetaf, tf, vmax, amax, v0, vf)
     code, solution = _classify(thetaf - theta0, tf, vmax, amax, v0, vf)
     if code == 2:
         raise _infeasible(theta0, thetaf, tf, vmax, amax, v0, vf, solution)
     if code == 3:
-        raise ValueError(_RANGE_MESSAGE.format(_FLOAT_MIN))
+        raise ValueError(_range_message(solution))
     a, t1, t2, vc = solution
     return TProfile._trusted(theta0, thetaf, tf, v0, vf, t1, t2, a, vc, _CASE_NAMES[code])
 
 
+def _range_message(solution):
+    a, t1, t2, vc = solution
+    finite = math.isfinite(a + t1 + t2 + vc)
+    return _RANGE_MESSAGE.format(_FLOAT_MIN) if finite else _NOT_FINITE_MESSAGE
+
+
+def _distinct(x, y, digits):
+    """``x`` and ``y`` formatted with ``digits`` significant digits, or in full if that ties."""
+    left, right = f"{x:.{digits}g}", f"{y:.{digits}g}"
+    return (left, right) if left != right or x == y else (repr(x), repr(y))
+
+
 def _infeasible(theta0, thetaf, tf, vmax, amax, v0, vf, solution):
     intervals = _feasible_intervals(thetaf - theta0, v0, vf, vmax, amax)
-    if not intervals:
+    if not intervals:  # pragma: no cover - _valid_moves keeps every interval representable
         return ValueError(_RANGE_MESSAGE.format(_FLOAT_MIN))
     shortest = intervals[0][0]
     following = next((lo if lo > tf else tf) for lo, hi in intervals if hi >= tf)
     if solution is None:
         limit = "velocity"
-        why = (f"the mean velocity |thetaf - theta0|/tf = {abs(thetaf - theta0) / tf:.6g} "
-               f"reaches vmax = {vmax:.6g} (velocity limit)")
+        mean, limit_text = _distinct(abs(thetaf - theta0) / tf, vmax, 6)
+        why = (f"the mean velocity |thetaf - theta0|/tf = {mean} "
+               f"reaches vmax = {limit_text} (velocity limit)")
     else:
         limit = "acceleration"
-        why = (f"it needs |a| = {abs(solution[0]):.10g} > amax = {amax:.10g} (acceleration limit"
+        needed, limit_text = _distinct(abs(solution[0]), amax, 10)
+        why = (f"it needs |a| = {needed} > amax = {limit_text} (acceleration limit"
                + (", cruising at vmax)" if solution[1] != solution[2] else ")"))
-    where = f"the shortest feasible tf is {shortest:.9g} s"
+    asked, first = _distinct(tf, shortest, 10)
+    where = f"the shortest feasible tf is {first} s"
     if following > shortest:
-        where += f"; tf = {tf:.10g} s lies in a blocked interval, feasible again from {following:.9g} s"
-    return InfeasibleError(f"move infeasible in tf = {tf:.10g} s: {why}; {where}",
+        asked, again = _distinct(tf, following, 10)
+        where += f"; tf = {asked} s lies in a blocked interval, feasible again from {again} s"
+    return InfeasibleError(f"move infeasible in tf = {asked} s: {why}; {where}",
                            limit=limit, min_time=shortest, next_time=following)
 
 
@@ -260,8 +421,9 @@ def _feasible_intervals(distance, v0, vf, vmax, amax):
     u0, uf, d = v0 / vmax, vf / vmax, (distance / vmax) / time_unit
     candidates = {abs(distance) / vmax}
     ubar = 0.5 * (u0 + uf)
-    if ubar != 0.0:
-        candidates.add(distance / (0.5 * (v0 + vf)))  # w = 0: the family switches sign
+    mean_boundary = 0.5 * (v0 + vf)  # may underflow to 0 where ubar does not
+    if ubar != 0.0 and mean_boundary != 0.0:
+        candidates.add(distance / mean_boundary)  # w = 0: the family switches sign
     for sign in (1.0, -1.0):
         # triangle with |a| = amax: amax*tf = -2*s*vbar +- sqrt(2(v0^2+vf^2) + 4*amax*s*D)
         radicand = 2.0 * (u0 * u0 + uf * uf) + 4.0 * sign * d
@@ -272,10 +434,13 @@ def _feasible_intervals(distance, v0, vf, vmax, amax):
         # cruise at s*vmax with |a| = amax (eq. 15 solved for tf)
         rise, fall = 1.0 - sign * u0, 1.0 - sign * uf
         candidates.add(sign * distance / vmax + time_unit * 0.5 * (rise * rise + fall * fall))
+    # a candidate that overflows (a huge d) or is NaN marks no change that
+    # matters: the triangle it stands for would pass vmax far
     points = [0.0] + sorted(t for t in candidates if t > 0.0 and math.isfinite(t)) + [math.inf]
 
     def feasible(t):
-        return _is_feasible(distance, t, v0, vf, vmax, amax)
+        # a subnormal tf is invalid: every reported end is a tf that plan accepts
+        return t >= _FLOAT_MIN and _is_feasible(distance, t, v0, vf, vmax, amax)
 
     intervals = []
 
@@ -289,6 +454,8 @@ def _feasible_intervals(distance, v0, vf, vmax, amax):
         if lo > 0.0 and feasible(lo):
             add(lo, lo)
         middle = 0.5 * (lo + hi) if hi < math.inf else 2.0 * lo + 1.0
+        if middle < _FLOAT_MIN < hi:  # probe a valid tf
+            middle = _FLOAT_MIN
         if feasible(middle):
             # lo = 0 only for the null move (D = 0, v0 = vf = 0): every tf > 0 works
             left = lo if lo == 0.0 or feasible(lo) else _bisect(feasible, lo, middle)
@@ -313,16 +480,30 @@ def _bisect(feasible, outside, inside):
 def feasible_durations(theta0, thetaf, *, vmax, amax, v0=0.0, vf=0.0):
     """Durations ``tf`` for which :func:`plan` finds a profile.
 
+    Parameters
+    ----------
+    theta0, thetaf : float
+        Start and end position (joint units, e.g. rad or m).
+    vmax, amax : float
+        Velocity and acceleration limits (> 0), units per s and per s**2.
+    v0, vf : float, optional
+        Start and end velocity, ``|v0|, |vf| <= vmax``.  Default 0.
+
     Returns
     -------
     list of (float, float)
         Disjoint closed intervals ``[lo, hi]`` in s, ascending; the last
         has ``hi = inf``.  With non-zero boundary velocities there can be
         more than one (a blocked interval between them).
+
+    Raises
+    ------
+    ValueError
+        Invalid input, as for :func:`plan` (``tf`` aside).
     """
     theta0, thetaf, _, vmax, amax, v0, vf = _check_move(theta0, thetaf, 1.0, vmax, amax, v0, vf)
     intervals = _feasible_intervals(thetaf - theta0, v0, vf, vmax, amax)
-    if not intervals:
+    if not intervals:  # pragma: no cover - _valid_moves keeps every interval representable
         raise ValueError(_RANGE_MESSAGE.format(_FLOAT_MIN))
     return intervals
 
@@ -334,6 +515,20 @@ def min_time(theta0, thetaf, *, vmax, amax, v0=0.0, vf=0.0):
     same limits, whose optimal profile (bang, coast at the limit, bang)
     belongs to the paper's family.  It is 0 for the null move
     (``theta0 == thetaf``, ``v0 == vf == 0``), where every ``tf > 0`` works.
+
+    Parameters
+    ----------
+    theta0, thetaf : float
+        Start and end position (joint units, e.g. rad or m).
+    vmax, amax : float
+        Velocity and acceleration limits (> 0), units per s and per s**2.
+    v0, vf : float, optional
+        Start and end velocity, ``|v0|, |vf| <= vmax``.  Default 0.
+
+    Returns
+    -------
+    float
+        The first interval's start of :func:`feasible_durations`.
     """
     return feasible_durations(theta0, thetaf, vmax=vmax, amax=amax, v0=v0, vf=vf)[0][0]
 
@@ -343,8 +538,22 @@ class BatchPlan:
     """Profiles planned by :func:`plan_batch`, one row per move.
 
     Arrays share the broadcast shape of the inputs.  Rows where
-    ``feasible`` is False hold NaN in ``t1, t2, a, vc`` and ``case`` says
-    ``"infeasible"`` (limits) or ``"invalid"`` (bad input).
+    ``feasible`` is False hold NaN in ``t1, t2, a, vc``.
+
+    Attributes
+    ----------
+    t1, t2, a, vc : ndarray of float
+        As for :class:`optaccel.profiles.TProfile`; finite on every
+        feasible row.
+    case : ndarray of str (object)
+        The status of each row, one of the strings of :data:`BATCH_CASES`:
+        ``"triangle"`` or ``"trapezoid"`` (as ``TProfile.case``),
+        ``"infeasible"`` (:func:`plan` raises :class:`InfeasibleError`) or
+        ``"invalid"`` (:func:`plan` raises another ``ValueError``).  Every
+        batch result of optaccel reports its rows this way: one status
+        string per row from a documented tuple.
+    feasible : ndarray of bool
+        True where there is a profile (``case`` is a triangle or trapezoid).
     """
 
     t1: np.ndarray
@@ -355,6 +564,9 @@ class BatchPlan:
     feasible: np.ndarray
 
 
+#: The values of :attr:`BatchPlan.case`.
+BATCH_CASES = _CASE_NAMES
+
 _CHUNK = 1 << 13  # rows per numpy pass: keeps the temporaries in cache
 
 
@@ -362,28 +574,58 @@ def plan_batch(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
     """Vectorised :func:`plan` over numpy arrays, with broadcasting.
 
     Never raises for infeasible or invalid rows: they are flagged in
-    ``feasible`` and ``case``.  Returns a :class:`BatchPlan` whose ``case``
-    is an object array of the strings ``"triangle"``, ``"trapezoid"``,
-    ``"infeasible"`` and ``"invalid"``.
+    ``feasible`` and ``case`` (see :class:`BatchPlan`), each row with the
+    verdict :func:`plan` gives it.
 
+    Parameters
+    ----------
+    theta0, thetaf : array_like of float
+        Start and end positions (joint units, e.g. rad or m).
+    tf : array_like of float
+        Durations of the moves [s].
+    vmax, amax : array_like of float
+        Velocity and acceleration limits, units per s and per s**2.
+    v0, vf : array_like of float, optional
+        Start and end velocities.  Default 0.
+
+    Returns
+    -------
+    BatchPlan
+        Arrays of the broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        An input that is not real numbers (str, bytes, bool or complex
+        values, a masked array), naming it; or shapes that do not broadcast.
+
+    Notes
+    -----
     The rows are solved in cache-sized chunks with branch-free arithmetic;
     the few rows whose fast formulas overflow or divide zero by zero
     (extreme scales, a constant-velocity move) are solved again by the
     scalar path, so every row gets the answer :func:`plan` gives.
+
+    Memory: the inputs are broadcast one chunk at a time, so a scalar input
+    costs nothing per row; the result takes 42 bytes per row (four float
+    arrays, the ``case`` pointers, ``feasible`` and a status byte), and
+    the peak measured with ``tracemalloc`` is about 42 bytes per row above
+    the inputs (92 before the chunked broadcast, which copied every
+    scalar input to full size).
     """
-    arrays = np.broadcast_arrays(*(np.asarray(x, dtype=float)
-                                   for x in (theta0, thetaf, tf, vmax, amax, v0, vf)))
-    shape = arrays[0].shape
-    flat = [np.ascontiguousarray(x).reshape(-1) for x in arrays]
-    n = flat[0].size
+    arrays, shape = _broadcast_moves(theta0, thetaf, tf, vmax, amax, v0, vf)
+    n = math.prod(shape)
     t1, t2, a, vc = (np.empty(n) for _ in range(4))
     code = np.empty(n, dtype=np.int8)
     with np.errstate(all="ignore"):
         for start in range(0, n, _CHUNK):
             part = slice(start, min(n, start + _CHUNK))
-            _solve_chunk(*(x[part] for x in flat), t1[part], t2[part], a[part], vc[part], code[part])
+            _solve_chunk(*(_chunk_of(x, shape, part) for x in arrays),
+                         t1[part], t2[part], a[part], vc[part], code[part])
     for i in np.flatnonzero(code == _RETRY):
-        theta0_i, thetaf_i, tf_i, vmax_i, amax_i, v0_i, vf_i = (float(x[i]) for x in flat)
+        row = slice(int(i), int(i) + 1)
+        theta0_i, thetaf_i, tf_i, vmax_i, amax_i, v0_i, vf_i = (
+            float(_chunk_of(x, shape, row)[0]) for x in arrays)
         code[i], solution = _classify(thetaf_i - theta0_i, tf_i, vmax_i, amax_i, v0_i, vf_i)
         if code[i] <= 1:
             a[i], t1[i], t2[i], vc[i] = solution
@@ -401,9 +643,7 @@ _TINY = float(np.finfo(float).smallest_subnormal)
 
 def _solve_chunk(theta0, thetaf, tf, vmax, amax, v0, vf, t1, t2, a, vc, code):
     """:func:`_solve` plus the limit checks on 1-D arrays; fills the outputs in place."""
-    valid = (np.isfinite(thetaf - theta0) & np.isfinite(tf) & (tf >= _FLOAT_MIN)
-             & np.isfinite(vmax) & (vmax >= _FLOAT_MIN) & np.isfinite(amax) & (amax >= _FLOAT_MIN)
-             & (np.abs(v0) <= vmax) & (np.abs(vf) <= vmax))
+    valid = _valid_moves(theta0, thetaf, tf, vmax, amax, v0, vf)
     mean_velocity = (thetaf - theta0) / tf
     w = mean_velocity - 0.5 * (v0 + vf)
     dv = vf - v0
@@ -434,11 +674,12 @@ def _solve_chunk(theta0, thetaf, tf, vmax, amax, v0, vf, t1, t2, a, vc, code):
     np.multiply(sign, np.minimum(vc_m, vmax), out=vc)
     feasible = valid & (triangle | (mean_m < vmax)) & (a_m <= amax * (1.0 + LIMIT_RTOL))
     # the squares above lose precision beyond these magnitudes: the scalar
-    # path (math.hypot) takes those rows, any row that came out non-finite, and
-    # any feasible row whose acceleration underflows (_classify marks it invalid)
+    # path (math.hypot) takes those rows, any row that came out non-finite
+    # (the scalar path's final check refuses it), and any feasible row whose
+    # acceleration underflows (_classify marks it invalid)
     big = np.maximum(two_w, np.abs(dv_m))
     tiny = feasible & (a_m < _FLOAT_MIN) & ((a_m > 0) | (two_w != 0) | (dv_m != 0))
-    retry = valid & (~np.isfinite(t1 + t2 + a_m) | (big > 1e150) | ((big < 1e-150) & (big > 0))
+    retry = valid & (~np.isfinite(t1 + t2 + a + vc) | (big > 1e150) | ((big < 1e-150) & (big > 0))
                      | tiny)
     nan_if_infeasible = 0.0 / feasible
     for x in (t1, t2, a, vc):

@@ -1,12 +1,20 @@
 # profiles.py - velocity-profile result objects with a common interface
-"""Velocity profiles as immutable objects: T, ramp and S profiles.
+"""Velocity profiles as immutable objects: T, ramp, S and segmented profiles.
 
 Every profile offers the same interface, :class:`Profile`: ``duration``
 [s], ``sample(t) -> (position, velocity, acceleration)`` vectorised over
 numpy arrays, and the peaks ``peak_velocity``, ``peak_acceleration`` and
 ``peak_jerk`` (infinite for a T profile, whose acceleration jumps), so that
-experiments and figures treat the optimal T, the traditional T and the
-S curve alike.
+experiments and figures treat the optimal T, the traditional T, the S
+curve and a move through via points (:class:`SegmentedProfile`) alike.
+
+One sampling contract holds for all of them: ``sample`` accepts times in
+``[0, duration]`` (with a slack of :data:`TIME_RTOL` times the duration,
+clipped) and raises ``ValueError`` for any other time, NaN included.  A
+caller that wants a profile to hold its end state afterwards clips the
+times itself.  The three-phase integration (:func:`_three_phase_state`)
+is written once here and serves the samples of the T and ramp profiles
+and the end-state checks of :mod:`optaccel.paper` and of the tests.
 
 This module holds no planning: :mod:`optaccel.planner` and
 :mod:`optaccel.comparators` build these objects.
@@ -20,7 +28,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-__all__ = ["Profile", "TProfile", "RampProfile", "SProfile"]
+__all__ = ["Profile", "TProfile", "RampProfile", "SProfile", "SegmentedProfile"]
 
 #: Sample times may exceed ``[0, duration]`` by this fraction of the
 #: duration (accumulated rounding of a time grid); they are clipped.
@@ -56,9 +64,18 @@ def _sample_times(t, duration):
     return np.clip(times, 0.0, duration)
 
 
-def _sample_three_phases(t, tf, theta0, v0, t1, t2, a_first, vc, a_last):
-    """Sample ramp, cruise, ramp: acceleration a_first on [0, t1), 0, a_last on [t2, tf]."""
-    t = _sample_times(t, tf)
+def _segment_index(starts, t):
+    """Index of the segment (or phase) that contains each time: the last start <= t."""
+    return np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
+
+
+def _three_phase_state(t, theta0, v0, t1, t2, a_first, vc, a_last):
+    """State of ramp, cruise, ramp at times ``t``: acceleration a_first on [0, t1), 0, a_last on [t2, tf].
+
+    The forward integration of the three phases, for any broadcastable
+    arrays; ``t`` is not checked (see :func:`_sample_times`).  At a switching
+    time the phase that starts there applies.
+    """
     theta1 = theta0 + v0 * t1 + 0.5 * a_first * t1 * t1
     theta2 = theta1 + vc * (t2 - t1)
     phase1, phase3 = t < t1, t >= t2
@@ -71,8 +88,46 @@ def _sample_three_phases(t, tf, theta0, v0, t1, t2, a_first, vc, a_last):
     return position, velocity, acceleration
 
 
+def _end_state(theta0, v0, tf, t1, t2, a):
+    """End position and velocity of the paper's profile, and its ``vc = v0 + a*t1``.
+
+    The three phases (``a``, cruise, ``-a``) integrated forward from the
+    start state, independently of how ``t1, t2, a`` were found; arrays of
+    moves broadcast.  Where ``t2`` is NaN the result is meaningless.
+    """
+    vc = v0 + a * t1
+    with np.errstate(invalid="ignore"):
+        position, velocity, _ = _three_phase_state(tf, theta0, v0, t1, t2, a, vc, -a)
+    return position, velocity, vc
+
+
+class _ThreePhases:
+    """What the two ramp-cruise-ramp profiles share (fields tf, v0, vc, vf)."""
+
+    __slots__ = ()
+
+    @property
+    def duration(self):
+        """Duration of the move [s] (``tf``)."""
+        return self.tf
+
+    @property
+    def peak_velocity(self):
+        """Largest ``|velocity|`` over the move."""
+        return max(abs(self.v0), abs(self.vc), abs(self.vf))
+
+    @property
+    def peak_jerk(self):
+        """Infinite where the acceleration jumps, zero for a constant velocity."""
+        return math.inf if self.peak_acceleration > 0.0 else 0.0
+
+    def _sample(self, t, a_first, a_last):
+        return _three_phase_state(_sample_times(t, self.tf), self.theta0, self.v0, self.t1,
+                                  self.t2, a_first, self.vc, a_last)
+
+
 @dataclass(frozen=True)
-class RampProfile:
+class RampProfile(_ThreePhases):
     """Ramp, cruise, ramp with independent ramp accelerations.
 
     The traditional T curve with boundary velocities: acceleration
@@ -102,34 +157,29 @@ class RampProfile:
     case: str
 
     @property
-    def duration(self):
-        """Duration of the move [s] (``tf``)."""
-        return self.tf
-
-    @property
-    def peak_velocity(self):
-        """Largest ``|velocity|`` over the move."""
-        return max(abs(self.v0), abs(self.vc), abs(self.vf))
-
-    @property
     def peak_acceleration(self):
         """Largest ``|acceleration|`` over the move."""
         return max(abs(self.a_first) if self.t1 > 0 else 0.0,
                    abs(self.a_last) if self.t2 < self.tf else 0.0)
 
-    @property
-    def peak_jerk(self):
-        """Infinite where the acceleration jumps, zero for a constant velocity."""
-        return math.inf if self.peak_acceleration > 0.0 else 0.0
-
     def sample(self, t):
-        """Position, velocity and acceleration at times ``t`` in ``[0, tf]`` [s]."""
-        return _sample_three_phases(t, self.tf, self.theta0, self.v0, self.t1, self.t2,
-                                    self.a_first, self.vc, self.a_last)
+        """Position, velocity and acceleration at times ``t`` in ``[0, tf]`` [s].
+
+        Parameters
+        ----------
+        t : array_like
+            Times in ``[0, tf]``; others raise ``ValueError``.
+
+        Returns
+        -------
+        position, velocity, acceleration : ndarray
+            Each of the shape of ``t``.
+        """
+        return self._sample(t, self.a_first, self.a_last)
 
 
 @dataclass(frozen=True)
-class TProfile:
+class TProfile(_ThreePhases):
     """A T (trapezoidal or triangular) velocity profile of three phases.
 
     Acceleration ``a`` on ``[0, t1)``, zero on ``[t1, t2)``, ``-a`` on
@@ -175,24 +225,9 @@ class TProfile:
         return self
 
     @property
-    def duration(self):
-        """Duration of the move [s] (``tf``)."""
-        return self.tf
-
-    @property
-    def peak_velocity(self):
-        """Largest ``|velocity|`` over the move."""
-        return max(abs(self.v0), abs(self.vc), abs(self.vf))
-
-    @property
     def peak_acceleration(self):
         """Largest ``|acceleration|`` over the move (``|a|``)."""
         return abs(self.a)
-
-    @property
-    def peak_jerk(self):
-        """Infinite where the acceleration jumps, zero for a constant velocity."""
-        return math.inf if self.a != 0.0 else 0.0
 
     def sample(self, t):
         """Position, velocity and acceleration at times ``t`` [s].
@@ -200,7 +235,7 @@ class TProfile:
         Parameters
         ----------
         t : array_like
-            Times in ``[0, tf]``.
+            Times in ``[0, tf]``; others raise ``ValueError``.
 
         Returns
         -------
@@ -208,8 +243,7 @@ class TProfile:
             Each of the shape of ``t``.  At a switching time the phase that
             starts there applies.
         """
-        return _sample_three_phases(t, self.tf, self.theta0, self.v0, self.t1, self.t2,
-                                    self.a, self.vc, -self.a)
+        return self._sample(t, self.a, -self.a)
 
 
 @dataclass(frozen=True)
@@ -275,10 +309,21 @@ class SProfile:
                    default=0.0)
 
     def sample(self, t):
-        """Position, velocity and acceleration at times ``t`` in ``[0, tf]`` [s]."""
+        """Position, velocity and acceleration at times ``t`` in ``[0, tf]`` [s].
+
+        Parameters
+        ----------
+        t : array_like
+            Times in ``[0, tf]``; others raise ``ValueError``.
+
+        Returns
+        -------
+        position, velocity, acceleration : ndarray
+            Each of the shape of ``t``.
+        """
         t = _sample_times(t, self.tf)
         starts = np.concatenate(([0.0], np.cumsum(self.phase_durations)[:-1]))
-        index = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
+        index = _segment_index(starts, t)
         tau = t - starts[index]
         jerk = np.asarray(self.phase_jerks)[index]
         a0 = np.asarray(self.phase_accelerations)[index]
@@ -288,3 +333,70 @@ class SProfile:
         velocity = v0 + tau * (a0 + 0.5 * jerk * tau)
         position = p0 + tau * (v0 + tau * (0.5 * a0 + jerk * tau / 6.0))
         return position, velocity, acceleration
+
+
+@dataclass(frozen=True)
+class SegmentedProfile:
+    """Profiles one after the other, a joint's move through via points.
+
+    Offers the :class:`Profile` interface; its ``duration`` is the sum of
+    the segments' durations.
+
+    Attributes
+    ----------
+    segments : tuple of Profile
+        Each segment's profile, in its own time from 0.
+    """
+
+    segments: tuple
+
+    @property
+    def starts(self):
+        """Start time of each segment [s]."""
+        return np.concatenate(([0.0], np.cumsum([s.duration for s in self.segments])[:-1]))
+
+    @property
+    def duration(self):
+        """Total duration [s]."""
+        return float(sum(s.duration for s in self.segments))
+
+    @property
+    def peak_velocity(self):
+        """Largest ``|velocity|`` of any segment."""
+        return max(s.peak_velocity for s in self.segments)
+
+    @property
+    def peak_acceleration(self):
+        """Largest ``|acceleration|`` of any segment."""
+        return max(s.peak_acceleration for s in self.segments)
+
+    @property
+    def peak_jerk(self):
+        """Largest ``|jerk|`` of any segment (infinite where an acceleration jumps)."""
+        return max(s.peak_jerk for s in self.segments)
+
+    def sample(self, t):
+        """Position, velocity and acceleration at times ``t`` in ``[0, duration]`` [s].
+
+        Parameters
+        ----------
+        t : array_like
+            Times in ``[0, duration]``; others raise ``ValueError``.
+
+        Returns
+        -------
+        position, velocity, acceleration : ndarray
+            Each of the shape of ``t``; at a segment boundary the segment
+            that starts there applies.
+        """
+        t = _sample_times(t, self.duration)
+        starts = self.starts
+        index = _segment_index(starts, t)
+        out = [np.empty_like(t) for _ in range(3)]
+        for k, segment in enumerate(self.segments):
+            mask = index == k
+            if mask.any():
+                local = np.clip(t[mask] - starts[k], 0.0, segment.duration)
+                for array, values in zip(out, segment.sample(local)):
+                    array[mask] = values
+        return tuple(out)
