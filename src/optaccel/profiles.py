@@ -80,10 +80,13 @@ def _three_phase_state(t, theta0, v0, t1, t2, a_first, vc, a_last):
     theta2 = theta1 + vc * (t2 - t1)
     phase1, phase3 = t < t1, t >= t2
     tau1, tau2, tau3 = t, t - t1, t - t2
-    position = np.where(phase1, theta0 + v0 * tau1 + 0.5 * a_first * tau1 * tau1,
-                        np.where(phase3, theta2 + vc * tau3 + 0.5 * a_last * tau3 * tau3,
-                                 theta1 + vc * tau2))
-    velocity = np.where(phase1, v0 + a_first * tau1, np.where(phase3, vc + a_last * tau3, vc))
+    # np.where evaluates every phase's formula at every time; at extreme
+    # scales one that is not selected may overflow
+    with np.errstate(over="ignore", invalid="ignore"):
+        position = np.where(phase1, theta0 + v0 * tau1 + 0.5 * a_first * tau1 * tau1,
+                            np.where(phase3, theta2 + vc * tau3 + 0.5 * a_last * tau3 * tau3,
+                                     theta1 + vc * tau2))
+        velocity = np.where(phase1, v0 + a_first * tau1, np.where(phase3, vc + a_last * tau3, vc))
     acceleration = np.where(phase1, a_first, np.where(phase3, a_last, 0.0)) + 0.0 * t
     return position, velocity, acceleration
 
@@ -96,8 +99,7 @@ def _end_state(theta0, v0, tf, t1, t2, a):
     moves broadcast.  Where ``t2`` is NaN the result is meaningless.
     """
     vc = v0 + a * t1
-    with np.errstate(invalid="ignore"):
-        position, velocity, _ = _three_phase_state(tf, theta0, v0, t1, t2, a, vc, -a)
+    position, velocity, _ = _three_phase_state(tf, theta0, v0, t1, t2, a, vc, -a)
     return position, velocity, vc
 
 
