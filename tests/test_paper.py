@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+
 from optaccel import plan
 from optaccel.paper import plan_as_printed
 from optaccel.profiles import _end_state as integrate_end_state
