@@ -230,7 +230,8 @@ def plan_as_printed_batch(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
         An input that is not real numbers, as for :func:`optaccel.plan_batch`.
     """
     case_a, equation, reason, t1, t2, a, vc = _printed_batch(theta0, thetaf, tf, vmax, amax, v0, vf)
-    return PrintedBatch(case_a, equation, _REASON_OBJECTS[reason], t1, t2, a, vc)
+    reason = _REASON_OBJECTS[reason.reshape(-1)].reshape(reason.shape)  # 0-d stays an array
+    return PrintedBatch(case_a, equation, reason, t1, t2, a, vc)
 
 
 _REASON_OBJECTS = np.array(PRINTED_REASONS, dtype=object)

@@ -168,7 +168,10 @@ _NOT_REAL = (str, bytes, bytearray, bool, np.bool_, complex, np.complexfloating,
 
 
 def _describe(value):
-    text = repr(value)
+    """A one-line, short account of a value for an error message."""
+    if isinstance(value, np.ndarray):
+        return f"{type(value).__name__} of shape {value.shape} and dtype {value.dtype}"
+    text = " ".join(repr(value).split())
     return text if len(text) <= 60 else f"{text[:57]}..."
 
 
@@ -226,7 +229,7 @@ def _real_or_inf(name, value):
         return _real(name, value)
     except ValueError:
         if isinstance(value, int) and not isinstance(value, bool):
-            return math.copysign(_INF, value)  # beyond double precision: an invalid row
+            return _INF if value > 0 else -_INF  # beyond double precision: an invalid row
         raise
 
 
@@ -606,12 +609,12 @@ def plan_batch(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
     (extreme scales, a constant-velocity move) are solved again by the
     scalar path, so every row gets the answer :func:`plan` gives.
 
-    Memory: the inputs are broadcast one chunk at a time, so a scalar input
-    costs nothing per row; the result takes 42 bytes per row (four float
-    arrays, the ``case`` pointers, ``feasible`` and a status byte), and
-    the peak measured with ``tracemalloc`` is about 42 bytes per row above
-    the inputs (92 before the chunked broadcast, which copied every
-    scalar input to full size).
+    Memory: the inputs are broadcast one chunk at a time, so a scalar or a
+    partly broadcast input costs nothing per row.  The result takes 41
+    bytes per row (four float arrays, the ``case`` pointers, ``feasible``);
+    the peak beyond the inputs, measured with ``tracemalloc`` over 10**6
+    rows, is 42 to 43 bytes per row (the result and a status byte), where
+    it was 82 to 98 when the inputs were broadcast and copied in full.
     """
     arrays, shape = _broadcast_moves(theta0, thetaf, tf, vmax, amax, v0, vf)
     n = math.prod(shape)
