@@ -372,10 +372,15 @@ def _range_message(solution):
     return _RANGE_MESSAGE.format(_FLOAT_MIN) if finite else _NOT_FINITE_MESSAGE
 
 
-def _distinct(x, y, digits):
-    """``x`` and ``y`` formatted with ``digits`` significant digits, or in full if that ties."""
-    left, right = f"{x:.{digits}g}", f"{y:.{digits}g}"
-    return (left, right) if left != right or x == y else (repr(x), repr(y))
+def _distinct(x, y, digits, y_digits=None):
+    """``x`` and ``y`` with ``digits`` (``y_digits``) significant digits, in full if that misleads.
+
+    The short forms are kept when they compare as ``x`` and ``y`` do;
+    otherwise (``2 > 2``) both are printed with every digit (``repr``).
+    """
+    left, right = f"{x:.{digits}g}", f"{y:.{y_digits or digits}g}"
+    shown = (float(left) > float(right)) - (float(left) < float(right))
+    return (left, right) if shown == (x > y) - (x < y) else (repr(x), repr(y))
 
 
 def _infeasible(theta0, thetaf, tf, vmax, amax, v0, vf, solution):
@@ -394,10 +399,11 @@ def _infeasible(theta0, thetaf, tf, vmax, amax, v0, vf, solution):
         needed, limit_text = _distinct(abs(solution[0]), amax, 10)
         why = (f"it needs |a| = {needed} > amax = {limit_text} (acceleration limit"
                + (", cruising at vmax)" if solution[1] != solution[2] else ")"))
-    asked, first = _distinct(tf, shortest, 10)
+    asked, first = _distinct(tf, shortest, 10, 9)
     where = f"the shortest feasible tf is {first} s"
     if following > shortest:
-        asked, again = _distinct(tf, following, 10)
+        asked_again, again = _distinct(tf, following, 10, 9)
+        asked = max(asked, asked_again, key=len)  # the form that misleads about neither
         where += f"; tf = {asked} s lies in a blocked interval, feasible again from {again} s"
     return InfeasibleError(f"move infeasible in tf = {asked} s: {why}; {where}",
                            limit=limit, min_time=shortest, next_time=following)
