@@ -69,6 +69,7 @@ _FLOAT_MIN = sys.float_info.min  # 2**-1022, the smallest normal double
 #: 4*vmax/amax``) and multiply ``amax`` by ``1 + LIMIT_RTOL``: below this
 #: bound none of them can overflow.
 _SCALE_MAX = 2.0 ** 1000
+_INVERSE_MIN = 2.0 ** 1022  # 1/_FLOAT_MIN, exactly
 _INF = math.inf
 _UNITS = "express the move in other units"
 _NAMES = ("theta0", "thetaf", "tf", "vmax", "amax", "v0", "vf")
@@ -116,16 +117,16 @@ def _valid_moves(theta0, thetaf, tf, vmax, amax, v0, vf):
     divide by (``vmax/amax``) does not underflow to zero.
     """
     distance = abs(thetaf - theta0)  # finite only if theta0 and thetaf are
-    # a zero divisor fails the rule anyway; "+ (x == 0)" keeps a float
-    # division from raising ZeroDivisionError, and works on arrays alike
-    ramp_time = vmax / (amax + (amax == 0.0))
-    cruise_time = distance / (vmax + (vmax == 0.0))
+    # the time scales as products, which cannot divide by zero (for floats
+    # or arrays) and, the limits being >= 2**-1022, are never subnormal
+    # (slow): vmax/amax in [2**-1022, 2**1000], |D|/vmax <= 2**1000; a
+    # product that overflows to inf means the bound holds
     return ((distance < _INF) & (tf >= _FLOAT_MIN) & (tf <= _SCALE_MAX)
             & (vmax >= _FLOAT_MIN) & (vmax <= _SCALE_MAX)
             & (amax >= _FLOAT_MIN) & (amax <= _SCALE_MAX)
             & (abs(v0) <= vmax) & (abs(vf) <= vmax)
-            & (ramp_time >= _FLOAT_MIN) & (ramp_time <= _SCALE_MAX)
-            & (cruise_time <= _SCALE_MAX))
+            & (amax <= _INVERSE_MIN * vmax) & (vmax <= _SCALE_MAX * amax)
+            & (distance <= _SCALE_MAX * vmax))
 
 
 def _explain_invalid(values):
@@ -153,14 +154,13 @@ def _explain_invalid(values):
     distance = values["thetaf"] - values["theta0"]
     if not math.isfinite(distance):
         raise ValueError(f"thetaf - theta0 overflows double precision; {_UNITS}")
-    ramp_time = values["vmax"] / values["amax"]
-    if not _FLOAT_MIN <= ramp_time <= _SCALE_MAX:
-        raise ValueError(f"the ramp time vmax/amax = {ramp_time!r} s lies outside "
+    vmax, amax = values["vmax"], values["amax"]
+    if not (amax <= _INVERSE_MIN * vmax and vmax <= _SCALE_MAX * amax):
+        raise ValueError(f"the ramp time vmax/amax = {vmax / amax!r} s lies outside "
                          f"[{_FLOAT_MIN:.3g}, {_SCALE_MAX:.3g}] s; {_UNITS}")
-    cruise_time = abs(distance) / values["vmax"]
-    if not cruise_time <= _SCALE_MAX:
-        raise ValueError(f"the cruise time |thetaf - theta0|/vmax = {cruise_time!r} s exceeds "
-                         f"{_SCALE_MAX:.3g} s; {_UNITS}")
+    if not abs(distance) <= _SCALE_MAX * vmax:
+        raise ValueError(f"the cruise time |thetaf - theta0|/vmax = {abs(distance) / vmax!r} s "
+                         f"exceeds {_SCALE_MAX:.3g} s; {_UNITS}")
     raise AssertionError(f"_explain_invalid found no fault in {values}")  # pragma: no cover
 
 
