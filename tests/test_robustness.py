@@ -35,6 +35,9 @@ def verdict(**move):
     except InfeasibleError as exc:
         assert "\n" not in str(exc) and math.isfinite(exc.min_time), (move, str(exc))
         assert exc.limit in ("velocity", "acceleration") and exc.next_time >= exc.min_time, move
+        # bang to +-vmax, cruise, bang: never longer than |D|/vmax + 8 vmax/amax
+        bound = abs(move["thetaf"] - move["theta0"]) / move["vmax"] + 8 * move["vmax"] / move["amax"]
+        assert exc.min_time <= bound * (1 + 1e-9), (move, exc.min_time, bound)
         return "infeasible"
     except ValueError as exc:
         assert "\n" not in str(exc), (move, str(exc))
@@ -75,6 +78,14 @@ def test_issue_cases_raise_a_value_error_naming_the_cause(move, needle):
     assert plan_batch(**batch_move).case[()] == "invalid", move
     assert plan_batch(**{k: np.array([v], dtype=object) for k, v in move.items()}).case[0] == "invalid"
     assert plan_as_printed_batch(**batch_move).reason[()] == "invalid input", move
+
+
+def test_shortest_time_across_hundreds_of_binades():
+    """Check min_time when a tiny v0 puts the sign switch of w at 1e292 s (bisection used to stop at 6e231)."""
+    move = dict(theta0=0.0, thetaf=-62.0, vmax=0.125, amax=5.0, v0=-5.939044274099515e-291, vf=0.0)
+    # cruise at -vmax with full ramps: |D|/vmax + vmax/amax
+    assert min_time(**move) == pytest.approx(496.025, rel=1e-12)
+    plan(tf=min_time(**move), **move)
 
 
 def test_printed_batch_and_plan_share_the_rule():

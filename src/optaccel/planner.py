@@ -474,9 +474,14 @@ def _feasible_intervals(distance, v0, vf, vmax, amax):
 
 
 def _bisect(feasible, outside, inside):
-    """The feasible float nearest to ``outside``, between an infeasible and a feasible time."""
-    for _ in range(200):
-        middle = 0.5 * (outside + inside)
+    """The feasible float nearest to ``outside``, between an infeasible and a feasible time.
+
+    Halving converges to adjacent floats within about 2150 steps from any
+    two doubles (2098 binades and 52 bits); the bracket can span hundreds
+    of binades when a boundary velocity is tiny, so 200 steps were not enough.
+    """
+    for _ in range(2200):
+        middle = 0.5 * outside + 0.5 * inside  # = 0.5*(outside + inside), which could overflow
         if middle in (outside, inside):
             break
         if feasible(middle):
