@@ -208,6 +208,8 @@ def test_segmented_profile_keeps_its_old_import():
     from optaccel import experiments
 
     assert experiments.SegmentedProfile is SegmentedProfile
+    with pytest.raises(ValueError, match="segments"):
+        SegmentedProfile(())
 
 
 def test_ruckig_failures_are_one_line_value_errors():

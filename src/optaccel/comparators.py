@@ -28,7 +28,7 @@ __all__ = ["traditional_t", "s_curve", "time_optimal_s_curve"]
 
 
 def traditional_t(theta0, thetaf, tf, *, vmax, amax, v0=0.0, vf=0.0):
-    """Traditional T curve: full ``amax`` ramps, cruise slowed to end at ``tf``.
+    """Traditional T curve: full ``amax`` ramps, cruise slowed to fit ``tf``.
 
     Each ramp runs at ``|a| = amax`` from the boundary velocity to the
     cruise velocity ``vc`` (the two ramps may have the same sign when
@@ -109,7 +109,7 @@ def _upper_piece(d, ramps, u0, uf):
 
 
 def s_curve(theta0, thetaf, tf, *, vmax, amax, jmax, v0=0.0, vf=0.0):
-    """Jerk-limited S curve of duration ``tf`` (Ruckig, ``minimum_duration = tf``).
+    """Jerk-limited S curve of duration ``tf`` (Ruckig, minimum_duration).
 
     Parameters
     ----------
@@ -144,7 +144,7 @@ def s_curve(theta0, thetaf, tf, *, vmax, amax, jmax, v0=0.0, vf=0.0):
 
 
 def time_optimal_s_curve(theta0, thetaf, *, vmax, amax, jmax, v0=0.0, vf=0.0):
-    """The fastest jerk-limited profile of the move (Ruckig, no duration asked).
+    """The fastest jerk-limited profile of the move (Ruckig, no ``tf``).
 
     Parameters
     ----------

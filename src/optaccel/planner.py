@@ -78,6 +78,13 @@ _NAMES = ("theta0", "thetaf", "tf", "vmax", "amax", "v0", "vf")
 class InfeasibleError(ValueError):
     """No T profile of the paper's shape meets the limits in time ``tf``.
 
+    Parameters
+    ----------
+    message : str
+        The one-line explanation (``str(error)``).
+    limit, min_time, next_time
+        Stored as the attributes below (keyword only).
+
     Attributes
     ----------
     limit : str

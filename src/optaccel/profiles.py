@@ -40,18 +40,23 @@ class Profile(Protocol):
     """What experiments and figures need from a velocity profile."""
 
     @property
-    def duration(self) -> float: ...
+    def duration(self) -> float:
+        """Duration of the move [s]."""
 
     @property
-    def peak_velocity(self) -> float: ...
+    def peak_velocity(self) -> float:
+        """Largest ``|velocity|`` over the move."""
 
     @property
-    def peak_acceleration(self) -> float: ...
+    def peak_acceleration(self) -> float:
+        """Largest ``|acceleration|`` over the move."""
 
     @property
-    def peak_jerk(self) -> float: ...
+    def peak_jerk(self) -> float:
+        """Largest ``|jerk|`` over the move (infinite where the acceleration jumps)."""
 
-    def sample(self, t): ...
+    def sample(self, t):
+        """Position, velocity and acceleration at times ``t`` [s]."""
 
 
 def _sample_times(t, duration):
@@ -352,6 +357,10 @@ class SegmentedProfile:
 
     segments: tuple
 
+    def __post_init__(self):
+        if not self.segments:
+            raise ValueError("segments must hold at least one profile")
+
     @property
     def starts(self):
         """Start time of each segment [s]."""
@@ -374,11 +383,11 @@ class SegmentedProfile:
 
     @property
     def peak_jerk(self):
-        """Largest ``|jerk|`` of any segment (infinite where an acceleration jumps)."""
+        """Largest ``|jerk|`` of any segment (inf where an acceleration jumps)."""
         return max(s.peak_jerk for s in self.segments)
 
     def sample(self, t):
-        """Position, velocity and acceleration at times ``t`` in ``[0, duration]`` [s].
+        """Position, velocity and acceleration at times ``t`` [s].
 
         Parameters
         ----------
