@@ -76,6 +76,7 @@ from optaccel.optimal_s import plan_s
 from optaccel.parameters import AXES, load_parameters
 from optaccel.path import PathJointProfile, passing_times, path_limits, spline_path, tool_speed
 from optaccel.planner import InfeasibleError, min_time, plan
+from optaccel.profiles import SegmentedProfile
 from optaccel.servo import drive_tunings, plant_inertia, simulate_axes
 
 __all__ = [
@@ -226,60 +227,6 @@ def _check_kinds(kinds):
     if not kinds or len(set(kinds)) != len(kinds):
         raise ValueError(f"kinds must be non-empty and without repeats, got {kinds!r}")
     return kinds
-
-
-@dataclass(frozen=True)
-class SegmentedProfile:
-    """Profiles one after the other, a joint's move through via points.
-
-    Offers the :class:`optaccel.profiles.Profile` interface.
-
-    Attributes
-    ----------
-    segments : tuple of Profile
-        Each segment's profile, in its own time from 0.
-    """
-
-    segments: tuple
-
-    @property
-    def starts(self):
-        """Start time of each segment [s]."""
-        return np.concatenate(([0.0], np.cumsum([s.duration for s in self.segments])[:-1]))
-
-    @property
-    def duration(self):
-        """Total duration [s]."""
-        return float(sum(s.duration for s in self.segments))
-
-    @property
-    def peak_velocity(self):
-        """Largest ``|velocity|`` of any segment."""
-        return max(s.peak_velocity for s in self.segments)
-
-    @property
-    def peak_acceleration(self):
-        """Largest ``|acceleration|`` of any segment."""
-        return max(s.peak_acceleration for s in self.segments)
-
-    @property
-    def peak_jerk(self):
-        """Largest ``|jerk|`` of any segment (infinite where an acceleration jumps)."""
-        return max(s.peak_jerk for s in self.segments)
-
-    def sample(self, t):
-        """Position, velocity and acceleration at times ``t`` in ``[0, duration]`` [s]."""
-        t = np.asarray(t, dtype=float)
-        starts = self.starts
-        index = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
-        out = [np.empty_like(t) for _ in range(3)]
-        for k, segment in enumerate(self.segments):
-            mask = index == k
-            if mask.any():
-                local = np.clip(t[mask] - starts[k], 0.0, segment.duration)
-                for array, values in zip(out, segment.sample(local), strict=True):
-                    array[mask] = values
-        return tuple(out)
 
 
 def _sample_then_rest(profile, t):
