@@ -103,7 +103,9 @@ def _field_problems(cls):
     """The fields of a dataclass that its Attributes section does not name."""
     doc = _parse(inspect.getdoc(cls) or "")
     documented = _documented_names(doc, "Attributes")
-    missing = [field.name for field in dataclasses.fields(cls) if field.name not in documented]
+    # private fields (a leading underscore) are implementation, not part of the result's contract
+    missing = [field.name for field in dataclasses.fields(cls)
+               if field.name not in documented and not field.name.startswith("_")]
     return [f"fields not in Attributes: {', '.join(missing)}"] if missing else []
 
 

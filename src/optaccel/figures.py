@@ -598,7 +598,7 @@ def protocol_duration(study, *, distance_fraction=0.25, accel="smallest"):
 
 
 def protocol_map(study):
-    """Where the claim holds: share of comparator limits per axis, distance, duration.
+    """Where the claim holds, per axis, distance and duration.
 
     Parameters
     ----------

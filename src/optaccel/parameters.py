@@ -176,7 +176,7 @@ class Geometry:
 
     @property
     def pantograph_ratio(self):
-        """``lb / la`` (``= ld / lc``): the end point's vertical gain on the vertical slider."""
+        """``lb / la`` (``= ld / lc``): the end point's gain on the slider."""
         return self.lb / self.la
 
 
@@ -302,7 +302,7 @@ class Transmission:
 
     @property
     def ratio(self):
-        """Motor angle per joint unit, [rad/rad] for a rotary joint and [rad/m] for a slider."""
+        """Motor angle per joint unit [rad/rad or rad/m]."""
         if self.screw_lead_m is None:
             return self.reducer_ratio
         return self.reducer_ratio * 2.0 * math.pi / self.screw_lead_m
@@ -376,7 +376,7 @@ class Axis:
 
     @property
     def is_linear(self):
-        """True for the ball-screw sliders (joint unit m), False for rotary joints (rad)."""
+        """True for the ball-screw sliders (m), False for rotary joints (rad)."""
         return self.transmission.screw_lead_m is not None
 
 
@@ -411,14 +411,34 @@ class RobotParameters:
     sources: tuple
 
     def axis(self, name):
-        """The :class:`Axis` called ``name`` (one of :data:`AXES`)."""
+        """The :class:`Axis` called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            One of :data:`AXES`.
+
+        Returns
+        -------
+        Axis
+        """
         try:
             return self.axes[AXES.index(name)]
         except ValueError:
             raise ValueError(f"axis must be one of {AXES}, got {name!r}") from None
 
     def source(self, path):
-        """Source of the entry at the dotted ``path`` (e.g. ``"geometry.la"``)."""
+        """Source of the entry at a dotted path.
+
+        Parameters
+        ----------
+        path : str
+            The entry's dotted path, e.g. ``"geometry.la"``.
+
+        Returns
+        -------
+        str
+        """
         for key, text in self.sources:
             if key == path:
                 return text

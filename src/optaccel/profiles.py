@@ -53,10 +53,21 @@ class Profile(Protocol):
 
     @property
     def peak_jerk(self) -> float:
-        """Largest ``|jerk|`` over the move (infinite where the acceleration jumps)."""
+        """Largest ``|jerk|`` (infinite where the acceleration jumps)."""
 
     def sample(self, t):
-        """Position, velocity and acceleration at times ``t`` [s]."""
+        """Position, velocity and acceleration at times ``t`` [s].
+
+        Parameters
+        ----------
+        t : array_like
+            Times in ``[0, duration]`` [s].
+
+        Returns
+        -------
+        tuple of ndarray
+            Position, velocity and acceleration, each shaped like ``t``.
+        """
 
 
 def _sample_times(t, duration):

@@ -153,12 +153,14 @@ class ProtocolCase:
 
     @property
     def margin_pct(self):
-        """Lowest comparator peak minus the optimal T's [points]; NaN if none compares."""
+        """Lowest comparator peak minus the optimal T's [points], or NaN."""
         return _margin(self.peak_torque_pct)
 
     @property
     def holds(self):
-        """True if the optimal T's peak is the lowest (ties within :data:`TIE_PCT`), None if not comparable."""
+        """True if the optimal T's peak is the lowest; None if not comparable.
+
+        Ties within :data:`optaccel.experiments.TIE_PCT` count as lowest."""
         margin = self.margin_pct
         return None if math.isnan(margin) else bool(margin >= -TIE_PCT)
 
@@ -305,7 +307,7 @@ def _simulate_profiles(params, axis, profiles_by_label, *, substeps, inertia_set
 
 def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTANCE_FRACTIONS,
                    duration_ratios=DURATION_RATIOS, substeps=_STUDY_SUBSTEPS):
-    """The torque claim over axes, distances, durations and comparator limits.
+    """The torque claim over axes, distances, durations and comparators.
 
     Parameters
     ----------
@@ -605,7 +607,7 @@ class TheoremRow:
 
 def theorem_check(params=None, *, axes=PROTOCOL_AXES, distance_fraction=0.25, duration_ratios=(1.05, 2.0, 4.0),
                   intervals=200):
-    """The pure-inertia theorem on the study's moves: no profile beats the planner.
+    """The pure-inertia theorem on the study's moves, checked by the LP.
 
     Parameters
     ----------

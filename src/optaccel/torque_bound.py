@@ -117,7 +117,7 @@ class PiecewiseAccelerationProfile:
 
     @property
     def peak_velocity(self):
-        """Largest ``|velocity|`` (at a piece boundary: velocity is piecewise linear)."""
+        """Largest ``|velocity|`` (reached at a piece boundary)."""
         return float(np.max(np.abs(self.phase_velocities)))
 
     @property
@@ -127,7 +127,7 @@ class PiecewiseAccelerationProfile:
 
     @property
     def peak_jerk(self):
-        """Infinite where the acceleration jumps, zero for a constant acceleration."""
+        """Infinite where the acceleration jumps, else zero."""
         a = self.phase_accelerations
         return math.inf if np.any(a[1:] != a[:-1]) else 0.0
 
