@@ -87,7 +87,7 @@ def test_traditional_t_against_ruckig(move):
         # vf; both are valid, ours keeps amax as the traditional curve does.
         return
     scale = abs(move["theta0"]) + abs(move["thetaf"]) + move["vmax"] * move["tf"]
-    pos, vel, acc = ours.sample(t)
+    pos, vel, _acc = ours.sample(t)
     np.testing.assert_allclose(theirs_samples[:, 0], pos, rtol=0, atol=1e-6 * scale, err_msg=str(move))
     np.testing.assert_allclose(theirs_samples[:, 1], vel, rtol=0, atol=1e-6 * move["vmax"], err_msg=str(move))
     assert peak == pytest.approx(ours.peak_acceleration, rel=1e-6), move
@@ -148,7 +148,7 @@ def test_s_curve_random(move):
     theirs = ruckig_trajectory(move, jerk=jmax, duration=move["tf"])
     t = np.linspace(0.0, move["tf"], 101)
     ref = np.array([theirs.at_time(x) for x in t])[:, :, 0]
-    pos, vel, acc = s.sample(t)
+    pos, vel, _acc = s.sample(t)
     scale = abs(move["theta0"]) + abs(move["thetaf"]) + move["vmax"] * move["tf"]
     np.testing.assert_allclose(pos, ref[:, 0], rtol=0, atol=1e-9 * scale, err_msg=str(move))
     np.testing.assert_allclose(vel, ref[:, 1], rtol=0, atol=1e-9 * move["vmax"], err_msg=str(move))

@@ -52,7 +52,7 @@ def test_path_limits_keep_every_joint_within_its_limits(params):
     s = np.linspace(0.0, path.length_m, 30001)
     vmax = np.array([lim.vmax for lim in limits])
     amax = np.array([lim.amax for lim in limits])
-    _, q_s, q_ss = path.joints(params, s)
+    _, q_s, _q_ss = path.joints(params, s)
     speed = np.max(np.abs(q_s), axis=0) * bounds.vmax
     assert np.all(speed <= vmax * (1 + 1e-6)), speed / vmax
     assert np.max(speed / vmax) == pytest.approx(1.0, rel=1e-6)  # the bound is tight for one joint

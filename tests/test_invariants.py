@@ -80,7 +80,7 @@ def test_branch_and_values_match_the_paper_equations(cases):
     sub = {k: v[ok] for k, v in move.items()}
     t1, t2, a, vc = (getattr(result, k)[ok] for k in ("t1", "t2", "a", "vc"))
     trapezoid = result.case[ok] == "trapezoid"
-    tri_t1, tri_a, tri_vc = triangle_by_eq10(sub)
+    _tri_t1, tri_a, tri_vc = triangle_by_eq10(sub)
     vmax = sub["vmax"]
     # well-conditioned rows: the quadratic's roots apart, away from the branch tie
     clear = (np.abs(np.abs(tri_vc) - vmax) > 1e-6 * vmax) & (
@@ -165,7 +165,7 @@ def test_property_plan(move):
     arrays = {k: np.array([v]) for k, v in move.items()}
     assert not violations(arrays, np.array([p.t1]), np.array([p.t2]), np.array([p.a]),
                           np.array([p.vc])).any(), (move, p)
-    pos, vel, acc = p.sample(np.linspace(0.0, p.tf, 101))
+    _pos, vel, acc = p.sample(np.linspace(0.0, p.tf, 101))
     assert np.all(np.abs(vel) <= move["vmax"] * (1 + RTOL)), move
     assert np.all(np.abs(acc) <= move["amax"] * (1 + RTOL)), move
 

@@ -29,7 +29,7 @@ from optaccel.profiles import _end_state as integrate_end_state
 # substrings of the scalar procedure's reasons, by PrintedBatch.reason
 REASON_TEXT = dict(zip(PRINTED_REASONS[1:8], (
     "non-finite", "exceeds amax", "negative discriminant", "divides by c", "no root with",
-    "eq. 15 divides by zero", "outside 0 <= t1 <= t2 < tf")))
+    "eq. 15 divides by zero", "outside 0 <= t1 <= t2 < tf"), strict=True))
 
 
 def assert_batch_matches_scalar(move, n):

@@ -198,7 +198,7 @@ def test_every_profile_samples_only_inside_its_duration(profile):
             profile.sample(t)
     inside = profile.sample([0.0, duration * (1 + 1e-12)])
     end = profile.sample(duration)
-    for x, y in zip(inside, end):
+    for x, y in zip(inside, end, strict=True):
         assert x[-1] == y, profile
     assert profile.peak_velocity > 0 and profile.peak_acceleration > 0 and profile.peak_jerk > 0
 

@@ -553,7 +553,7 @@ def compare_with_corrected(n=1_000_000, seed=31415):
     }
     groups = [(label, group == i) for i, label in enumerate(STUDY_GROUPS)]
     kinds = []
-    for label, name in zip("abcde", names):
+    for label, name in zip("abcde", names, strict=True):
         mask = fails[name]
         count = int(mask.sum())
         breakdown = tuple(item for item in split(mask, breakdowns[name])

@@ -480,7 +480,7 @@ def parameter_entries(path=None):
         unit as written in the file (not converted to SI).
     """
     load_parameters(path)  # the entries of a file that does not load are not shown
-    name, text = _read_text(path)
+    _name, text = _read_text(path)
     rows = []
 
     def walk(table, prefix):
@@ -772,7 +772,7 @@ class _Reader:
                     and all(isinstance(c, (int, float)) and not isinstance(c, bool)
                             and math.isfinite(c) for c in point)):
                 raise _FieldError(f"{path}[{i}]", f"must be 4 finite numbers, got {point!r}")
-            converted.append(tuple(float(c) * _UNITS[u][1] for c, u in zip(point, _POINT_UNITS)))
+            converted.append(tuple(float(c) * _UNITS[u][1] for c, u in zip(point, _POINT_UNITS, strict=True)))
         return tuple(converted)
 
 
@@ -822,7 +822,7 @@ def _check_geometry(params):
                     f"{180 - math.degrees(MIN_ELBOW_ANGLE_RAD):.0f}] deg (triangle ABC degenerates)")
     for i, point in enumerate(params.required_points):
         joints = inverse_kinematics(params, point, check=False)
-        for axis, value in zip(params.axes, joints):
+        for axis, value in zip(params.axes, joints, strict=True):
             if not axis.stroke_min <= value <= axis.stroke_max:
                 unit = "m" if axis.is_linear else "rad"
                 raise _FieldError(

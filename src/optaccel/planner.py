@@ -209,10 +209,10 @@ def _check_move(theta0, thetaf, tf, vmax, amax, v0, vf):
         move = (theta0, thetaf, tf, vmax, amax, v0, vf)
     else:
         move = tuple(_real(name, value) for name, value in
-                     zip(_NAMES, (theta0, thetaf, tf, vmax, amax, v0, vf)))
+                     zip(_NAMES, (theta0, thetaf, tf, vmax, amax, v0, vf), strict=True))
     if _valid_moves(*move):
         return move
-    _explain_invalid(dict(zip(_NAMES, move)))
+    _explain_invalid(dict(zip(_NAMES, move, strict=True)))
 
 
 def _real_array(name, value):
@@ -248,7 +248,7 @@ def _broadcast_moves(theta0, thetaf, tf, vmax, amax, v0, vf):
     caller can broadcast chunk by chunk with :func:`_chunk_of`.
     """
     arrays = tuple(_real_array(name, value) for name, value in
-                   zip(_NAMES, (theta0, thetaf, tf, vmax, amax, v0, vf)))
+                   zip(_NAMES, (theta0, thetaf, tf, vmax, amax, v0, vf), strict=True))
     return arrays, np.broadcast_shapes(*(x.shape for x in arrays))
 
 
@@ -466,7 +466,7 @@ def _feasible_intervals(distance, v0, vf, vmax, amax):
         else:
             intervals.append((lo, hi))
 
-    for lo, hi in zip(points[:-1], points[1:]):
+    for lo, hi in zip(points[:-1], points[1:], strict=True):
         if lo > 0.0 and feasible(lo):
             add(lo, lo)
         middle = 0.5 * (lo + hi) if hi < math.inf else 2.0 * lo + 1.0

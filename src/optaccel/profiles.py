@@ -305,7 +305,7 @@ class SProfile:
         # velocity peaks where the acceleration crosses zero inside a phase
         peaks = [abs(v) for v in self.phase_velocities]
         for dt, j, v, acc in zip(self.phase_durations, self.phase_jerks,
-                                 self.phase_velocities, self.phase_accelerations):
+                                 self.phase_velocities, self.phase_accelerations, strict=True):
             if j != 0.0 and 0.0 < -acc / j < dt:
                 peaks.append(abs(v - 0.5 * acc * acc / j))
         return peaks
@@ -323,7 +323,7 @@ class SProfile:
     @property
     def peak_jerk(self):
         """Largest ``|jerk|`` over the move."""
-        return max((abs(j) for j, dt in zip(self.phase_jerks, self.phase_durations) if dt > 0),
+        return max((abs(j) for j, dt in zip(self.phase_jerks, self.phase_durations, strict=True) if dt > 0),
                    default=0.0)
 
     def sample(self, t):
@@ -419,6 +419,6 @@ class SegmentedProfile:
             mask = index == k
             if mask.any():
                 local = np.clip(t[mask] - starts[k], 0.0, segment.duration)
-                for array, values in zip(out, segment.sample(local)):
+                for array, values in zip(out, segment.sample(local), strict=True):
                     array[mask] = values
         return tuple(out)
