@@ -56,7 +56,7 @@ from optaccel.dynamics import joint_to_motor, load_torque, reflected_inertia, tr
 from optaccel.kinematics import check_strokes, forward_kinematics, inverse_kinematics
 from optaccel.parameters import AXES, load_parameters
 from optaccel.planner import InfeasibleError, min_time, plan
-from optaccel.servo import drive_tunings, plant_inertia, simulate_axes
+from optaccel.servo import drive_tunings, plant_inertia, simulate_batch
 
 __all__ = [
     "KINDS",
@@ -277,38 +277,121 @@ class MoveResult:
 def _simulate(params, profiles_by_kind, axes, *, settle_s, substeps, inertia_setting=1.0):
     """Simulate the named axes of the robot under each kind's joint profiles.
 
-    All kinds and axes run as one python-control system; the axes not
-    named follow their plan exactly (their load torques still couple).
+    The axes not named follow their plan exactly (their load torques still
+    couple).  One job of :func:`_simulate_jobs`.
     """
+    (results,) = _simulate_jobs([(params, profiles_by_kind, axes, inertia_setting)],
+                                settle_s=settle_s, substeps=substeps)
+    return results
+
+
+#: Channel-samples (moves x axes x samples) :func:`_simulate_jobs` plans and simulates at once:
+#: about 200 bytes each with the histories (400 MB), far less without.
+JOB_BATCH_SAMPLES = 1 << 21
+
+
+def _simulate_jobs(jobs, *, settle_s, substeps, histories=True):
+    """Simulate many experiments in few batches of :func:`optaccel.servo.simulate_batch`.
+
+    Parameters
+    ----------
+    jobs : sequence of tuple
+        ``(params, profiles_by_kind, axes, inertia_setting)`` each: the
+        robot, a dict of kind to its four joint profiles, the axes
+        simulated and the drives' inertia setting.
+    settle_s, substeps : float, int
+        As for :func:`single_axis`.
+    histories : bool
+        True: each job's result is a dict of kind to :class:`MoveResult`;
+        False: a dict of kind to a dict of axis to peak torque [%].
+
+    Returns
+    -------
+    list
+        One result per job, in order.  Each job keeps its own time base:
+        its move and ``settle_s`` after it, whatever the batch's longest.
+    """
+    planned = [_planned_job(*job, settle_s=settle_s, substeps=substeps) for job in jobs]
+    results = [None] * len(jobs)
+    # a batch holds jobs that simulate the same number of axes, up to JOB_BATCH_SAMPLES
+    by_width = {}
+    for index, job in enumerate(jobs):
+        by_width.setdefault(len(job[2]), []).append(index)
+    for width, indices in by_width.items():
+        batch, size = [], 0
+        for index in indices:
+            cost = width * len(planned[index]["kinds"]) * planned[index]["samples"]
+            if batch and size + cost > JOB_BATCH_SAMPLES:
+                _run_batch(jobs, planned, batch, results, substeps=substeps, histories=histories)
+                batch, size = [], 0
+            batch.append(index)
+            size += cost
+        _run_batch(jobs, planned, batch, results, substeps=substeps, histories=histories)
+    return results
+
+
+def _planned_job(params, profiles_by_kind, axes, inertia_setting, *, settle_s, substeps):
+    """Plans, motor commands and loads of one job on its own time grid."""
     period = params.controller_period_s
     duration = max(p.duration for profiles in profiles_by_kind.values() for p in profiles)
     periods = math.ceil((duration + settle_s) / period - 1e-9)
     time = np.arange(periods * substeps + 1) * (period / substeps)
     columns = [AXES.index(a) for a in axes]
     tunings = drive_tunings(params, inertia_setting=inertia_setting)
-    planned = {}
-    for kind, profiles in profiles_by_kind.items():
-        q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*(_sample_then_rest(p, time) for p in profiles)))
-        motor_acceleration = joint_to_motor(params, qdd)[:, columns]
-        planned[kind] = (q, joint_to_motor(params, q)[:, columns], motor_acceleration,
-                         load_torque(params, q, qd, qdd)[:, columns],
-                         plant_inertia(reflected_inertia(params, q)[:, columns], motor_acceleration))
     kinds = tuple(profiles_by_kind)
-    stacked = [np.concatenate([planned[k][i] for k in kinds], axis=1) for i in (1, 2, 3)]
-    responses = simulate_axes([tunings[c] for _ in kinds for c in columns], *stacked,
-                              period_s=period, substeps=substeps,
-                              plant_inertia_kgm2=np.concatenate([planned[k][4] for k in kinds]))
-    ratios = transmission_ratios(params)
-    results = {}
-    for i, kind in enumerate(kinds):
-        mine = responses[i * len(columns):(i + 1) * len(columns)]
-        actual = planned[kind][0].copy()
-        for c, response in zip(columns, mine):
-            actual[:, c] = response.motor_position_rad / ratios[c]
-        results[kind] = MoveResult(kind=kind, time_s=time, joint_profiles=tuple(profiles_by_kind[kind]),
-                                   planned_joints=planned[kind][0], actual_joints=actual,
-                                   responses={r.name: r for r in mine})
-    return results
+    arrays = {name: [] for name in ("joints", "position", "acceleration", "load", "inertia")}
+    for kind in kinds:
+        q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*(_sample_then_rest(p, time)
+                                                          for p in profiles_by_kind[kind])))
+        motor_acceleration = joint_to_motor(params, qdd)[:, columns]
+        arrays["joints"].append(q)
+        arrays["position"].append(joint_to_motor(params, q)[:, columns])
+        arrays["acceleration"].append(motor_acceleration)
+        arrays["load"].append(load_torque(params, q, qd, qdd)[:, columns])
+        arrays["inertia"].append(plant_inertia(reflected_inertia(params, q)[:, columns], motor_acceleration))
+    return dict(arrays, kinds=kinds, time=time, samples=time.size, columns=columns, period=period,
+                tunings=tuple(tunings[c] for c in columns), ratios=transmission_ratios(params))
+
+
+def _run_batch(jobs, planned, batch, results, *, substeps, histories):
+    """Simulate the jobs ``batch`` (indices) together; store each job's result in ``results``."""
+    samples = max(planned[i]["samples"] for i in batch)
+    periods = {planned[i]["period"] for i in batch}
+    if len(periods) != 1:
+        # jobs of different controller periods cannot share a grid: one batch each
+        for i in batch:
+            _run_batch(jobs, planned, [i], results, substeps=substeps, histories=histories)
+        return
+    rows = [(i, kind_index) for i in batch for kind_index in range(len(planned[i]["kinds"]))]
+
+    def padded(name):
+        # pad with rest: the last sample (the plan at rest) held to the batch's grid
+        out = []
+        for i, k in rows:
+            values = planned[i][name][k]
+            out.append(np.concatenate([values, np.repeat(values[-1:], samples - len(values), axis=0)]))
+        return np.stack(out)
+
+    response = simulate_batch([planned[i]["tunings"] for i, _ in rows], padded("position"),
+                              padded("acceleration"), padded("load"), period_s=periods.pop(),
+                              substeps=substeps, histories=histories,
+                              plant_inertia_kgm2=np.stack([planned[i]["inertia"][k] for i, k in rows]),
+                              lengths=[planned[i]["samples"] for i, _ in rows])
+    for row, (i, k) in enumerate(rows):
+        job, plan_ = jobs[i], planned[i]
+        kind = plan_["kinds"][k]
+        if results[i] is None:
+            results[i] = {}
+        if not histories:
+            results[i][kind] = dict(zip(response.names, response.peak_torque_pct[row].tolist()))
+            continue
+        mine = [response.response(row, axis) for axis in range(len(plan_["columns"]))]
+        actual = plan_["joints"][k].copy()
+        for c, axis_response in zip(plan_["columns"], mine):
+            actual[:, c] = axis_response.motor_position_rad / plan_["ratios"][c]
+        results[i][kind] = MoveResult(kind=kind, time_s=plan_["time"], joint_profiles=tuple(job[1][kind]),
+                                      planned_joints=plan_["joints"][k], actual_joints=actual,
+                                      responses={r.name: r for r in mine})
 
 
 @dataclass(frozen=True)

@@ -70,6 +70,8 @@ from dataclasses import dataclass, field
 
 import control as ct
 import numpy as np
+import scipy.sparse
+from scipy.sparse import _sparsetools  # the CSR kernel y += A x, without a temporary per step
 
 from optaccel.dynamics import reflected_inertia
 from optaccel.kinematics import inverse_kinematics
@@ -475,3 +477,290 @@ def simulate_axes(tunings, planned_position_rad, planned_acceleration_rad_s2, lo
             motor_speed_rad_s=speed, motor_position_rad=motor_position,
             rated_torque_nm=tuning.rated_torque_nm))
     return tuple(results)
+
+
+@dataclass(frozen=True)
+class BatchResponse:
+    """Simulated responses of N moves of the same k axes, on one time grid.
+
+    History arrays have the shape ``(N, n, k)`` -- move, sample, axis;
+    angles at the motor -- or are None when not kept
+    (``histories=False``).  Move ``i`` lasts ``lengths[i]`` samples; after
+    its end the histories hold NaN (the batch was padded with rest, which
+    the move's own samples do not see).
+
+    Attributes
+    ----------
+    names : tuple of str
+        Axis names, one per column.
+    time_s : ndarray, shape (n,)
+        The longest move's time [s], from 0; move ``i``'s own time base is
+        ``time_s[:lengths[i]]``.
+    lengths : ndarray of int, shape (N,)
+        Samples of each move.
+    peak_torque_pct : ndarray, shape (N, k)
+        Largest ``|torque_pct|`` of each move and axis over its own time [%].
+    peak_tracking_error_rad : ndarray, shape (N, k)
+        Largest ``|tracking_error_rad|`` likewise [rad].
+    rated_torque_nm : ndarray, shape (N, k)
+        The 100 % of ``torque_pct`` [N m].
+    motor_torque_nm, torque_pct, following_error_rad : ndarray or None
+        As in :class:`ServoResponse`.
+    tracking_error_rad, motor_speed_rad_s, motor_position_rad : ndarray or None
+        As in :class:`ServoResponse`.
+    """
+
+    names: tuple
+    time_s: np.ndarray = field(repr=False)
+    lengths: np.ndarray
+    peak_torque_pct: np.ndarray
+    peak_tracking_error_rad: np.ndarray
+    rated_torque_nm: np.ndarray = field(repr=False)
+    motor_torque_nm: np.ndarray | None = field(default=None, repr=False)
+    torque_pct: np.ndarray | None = field(default=None, repr=False)
+    following_error_rad: np.ndarray | None = field(default=None, repr=False)
+    tracking_error_rad: np.ndarray | None = field(default=None, repr=False)
+    motor_speed_rad_s: np.ndarray | None = field(default=None, repr=False)
+    motor_position_rad: np.ndarray | None = field(default=None, repr=False)
+
+    def response(self, move, axis):
+        """One move's one axis as a :class:`ServoResponse` on its own time base.
+
+        Parameters
+        ----------
+        move : int
+            Index of the move.
+        axis : int or str
+            Column index or axis name.
+
+        Returns
+        -------
+        ServoResponse
+        """
+        if self.torque_pct is None:
+            raise ValueError("response needs the histories: simulate with histories=True")
+        k = self.names.index(axis) if isinstance(axis, str) else int(axis)
+        n = int(self.lengths[move])
+        return ServoResponse(
+            name=self.names[k], time_s=self.time_s[:n],
+            **{name: getattr(self, name)[move, :n, k] for name in _HISTORIES},
+            rated_torque_nm=float(self.rated_torque_nm[move, k]))
+
+
+_HISTORIES = ("motor_torque_nm", "torque_pct", "following_error_rad", "tracking_error_rad",
+              "motor_speed_rad_s", "motor_position_rad")
+
+#: Time steps simulated per block of :func:`simulate_batch`: its working memory is about
+#: ``100 * BATCH_BLOCK_STEPS`` bytes per axis and move (reused block to block).
+BATCH_BLOCK_STEPS = 256
+
+
+def simulate_batch(tunings, planned_position_rad, planned_acceleration_rad_s2, load_torque_nm, *,
+                   period_s, substeps=4, plant_inertia_kgm2=None, lengths=None, histories=True):
+    """Simulate N moves of k axes at once: :func:`simulate_axes`, vectorised.
+
+    Same model and, to rounding, the same result as :func:`simulate_axes`
+    on each move (``tests/test_servo_batch.py``); the module docstring
+    says how it is computed.
+
+    Parameters
+    ----------
+    tunings : sequence of DriveTuning, or nested sequence of shape (N, k)
+        The k axes' drives, shared by all moves, or one row per move.
+    planned_position_rad : array_like, shape (N, m * substeps + 1, k)
+        Planned motor positions at ``j * period_s / substeps`` [rad], as
+        for :func:`simulate_axes`.
+    planned_acceleration_rad_s2 : array_like, shape (N, m * substeps + 1, k)
+        Planned motor accelerations [rad/s^2].
+    load_torque_nm : array_like, shape (N, m * substeps + 1, k)
+        Load torques along the plan, rotor excluded [N m].
+    period_s : float
+        Controller period [s].
+    substeps : int
+        Simulation points per period, >= 1.
+    plant_inertia_kgm2 : array_like, shape (N, k), optional
+        Each move's and axis's plant inertia, rotor included [kg m^2];
+        default the drives' settings.
+    lengths : array_like of int, shape (N,), optional
+        Each move's own number of samples, ``m_i * substeps + 1`` with
+        ``m_i >= 1``; default the whole grid.  A shorter move is padded
+        with rest: what its arrays hold beyond its length is not read
+        (it must be finite).
+    histories : bool
+        Keep the time histories (``6 * 8`` bytes per sample, axis and
+        move); False keeps only the peaks, for large batches.
+
+    Returns
+    -------
+    BatchResponse
+        Each move starts at rest in equilibrium with its initial load.
+    """
+    if int(substeps) != substeps or substeps < 1:
+        raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
+    if not (isinstance(period_s, (int, float)) and math.isfinite(period_s) and period_s > 0):
+        raise ValueError(f"period_s must be a finite number > 0, got {period_s!r}")
+    substeps = int(substeps)
+    arrays = [np.asarray(x, dtype=float) for x in
+              (planned_position_rad, planned_acceleration_rad_s2, load_torque_nm)]
+    shape = arrays[0].shape
+    if (len(shape) != 3 or shape[1] < substeps + 1 or (shape[1] - 1) % substeps
+            or any(x.shape != shape for x in arrays)):
+        raise ValueError(f"planned position, acceleration and load torque must all have shape "
+                         f"(N, m * {substeps} + 1, k) with m >= 1, got {[x.shape for x in arrays]}")
+    moves, samples, width = shape
+    tunings = list(tunings)
+    rows_of_tunings = ([tuple(tunings)] * moves if tunings and isinstance(tunings[0], DriveTuning)
+                       else [tuple(row) for row in tunings])
+    if len(rows_of_tunings) != moves or any(
+            len(row) != width or not all(isinstance(t, DriveTuning) for t in row) for row in rows_of_tunings):
+        raise ValueError(f"tunings must be {width} DriveTuning or {moves} rows of {width}")
+    lengths = np.full(moves, samples) if lengths is None else np.asarray(lengths)
+    if (lengths.shape != (moves,) or not np.all(lengths == np.round(lengths))
+            or np.any(lengths < substeps + 1) or np.any(lengths > samples)
+            or np.any((lengths - 1) % substeps)):
+        raise ValueError(f"lengths must be N = {moves} integers m * {substeps} + 1 with m >= 1, "
+                         f"at most {samples}, got {lengths!r}")
+    if not all(np.all(np.isfinite(x)) for x in arrays):
+        raise ValueError("planned position, acceleration and load torque must be finite")
+    lengths = lengths.astype(int)
+    flat = [t for row in rows_of_tunings for t in row]
+    rated = np.array([t.rated_torque_nm for t in flat])
+    inertia = (np.array([t.inertia_kgm2 for t in flat]) if plant_inertia_kgm2 is None
+               else np.asarray(plant_inertia_kgm2, dtype=float).reshape(-1))
+    if inertia.shape != (moves * width,) or not np.all(np.isfinite(inertia) & (inertia > 0)):
+        raise ValueError(f"plant_inertia_kgm2 must be {moves} x {width} finite numbers > 0")
+    planned, acceleration, load = arrays
+    step = period_s / substeps
+    channels = moves * width
+    # channel c = (move, axis) = divmod(c, width); in a block time runs along the first axis
+    matrix = _step_matrix(flat, inertia, step)
+    command = reference_commands(planned[:, ::substeps, :].transpose(1, 0, 2).reshape(-1, channels),
+                                 period_s)
+    periods = command.shape[0]
+    share = (inertia - np.array([t.rotor_inertia_kgm2 for t in flat])).reshape(moves, 1, width)
+    own = np.repeat(lengths, width)
+    out = {name: np.full((moves, samples, width), np.nan) for name in _HISTORIES} if histories else None
+    peak_torque, peak_tracking = np.zeros(channels), np.zeros(channels)
+    # block[i] = (state, input) at sample start + i, states 0..5 then inputs, channel-minor; reused
+    size = len(_BATCH_STATES)
+    block = np.empty((BATCH_BLOCK_STEPS + 1, size + 2, channels))
+    rows = block.reshape(BATCH_BLOCK_STEPS + 1, -1)
+    torque_row, speed_row = STATES.index("motor_torque"), STATES.index("motor_speed")
+    for start in range(0, samples, BATCH_BLOCK_STEPS):
+        stop = min(start + BATCH_BLOCK_STEPS, samples - 1)      # samples start .. stop
+        span, count = slice(start, stop + 1), stop - start
+        disturbance = (load[:, span, :] - acceleration[:, span, :] * share).transpose(1, 0, 2).reshape(
+            count + 1, channels)
+        if start == 0:
+            block[0, :size] = 0.0
+            # rest in equilibrium with the initial load: the integral holds it, the torque equals it
+            block[0, STATES.index("integral")] = disturbance[0] * np.array(
+                [t.velocity_integral_time_s / t.velocity_gain_nm_s for t in flat])
+            block[0, torque_row] = disturbance[0]
+            block[0, size - 1] = planned[:, 0, :].reshape(-1)
+        else:
+            block[0, :size] = block[BATCH_BLOCK_STEPS, :size]
+        block[1:count + 1, :size] = 0.0
+        block[:count, size] = command[np.minimum(np.arange(start, stop) // substeps, periods - 1)]
+        block[:count, size + 1] = disturbance[:-1]
+        for i in range(count):
+            # state[j + 1] = Ad state[j] + Bd input[j], scipy's CSR kernel accumulating in place
+            _sparsetools.csr_matvec(matrix.shape[0], matrix.shape[1], matrix.indptr, matrix.indices,
+                                    matrix.data, rows[i], rows[i + 1])
+        states = block[:count + 1]
+        torque, position = states[:, torque_row], states[:, size - 1]
+        tracking = planned[:, span, :].transpose(1, 0, 2).reshape(count + 1, channels) - position
+        first = 0 if start == 0 else 1                         # a block's first sample ends the last one
+        if stop >= own.min():
+            inside = np.arange(start, stop + 1)[:, None] < own[None, :]
+            torque_seen, tracking_seen = np.where(inside, torque, 0.0), np.where(inside, tracking, 0.0)
+        else:
+            inside, torque_seen, tracking_seen = True, torque, tracking
+        peak_torque = np.maximum(peak_torque, np.max(np.abs(torque_seen[first:]), axis=0))
+        peak_tracking = np.maximum(peak_tracking, np.max(np.abs(tracking_seen[first:]), axis=0))
+        if histories:
+            values = {"motor_torque_nm": torque, "torque_pct": torque / rated * 100.0,
+                      "following_error_rad": states[:, STATES.index("following_error")],
+                      "tracking_error_rad": tracking, "motor_speed_rad_s": states[:, speed_row],
+                      "motor_position_rad": position}
+            for name, value in values.items():
+                out[name][:, span, :] = np.where(inside, value, np.nan).reshape(
+                    count + 1, moves, width).transpose(1, 0, 2)
+    return BatchResponse(names=tuple(t.name for t in rows_of_tunings[0]), time_s=np.arange(samples) * step,
+                         lengths=lengths, peak_torque_pct=(peak_torque / rated * 100.0).reshape(moves, width),
+                         peak_tracking_error_rad=peak_tracking.reshape(moves, width),
+                         rated_torque_nm=rated.reshape(moves, width), **(out or {}))
+
+
+#: States of the batch recursion: :data:`STATES` and the motor position (the integral of its speed).
+_BATCH_STATES = STATES + ("motor_position",)
+
+
+def _step_matrix(tunings, inertia, step):
+    """One time step of c channels as a sparse matrix: ``[Ad Bd]`` of each, block-diagonal.
+
+    Rows: state ``i`` of channel ``c`` at ``i * c_count + c`` (states
+    :data:`_BATCH_STATES`); columns: the same, then the two inputs.  The
+    motor position ``p' = speed`` is exact for held inputs like the rest
+    and equals the per-move path's command position minus the following
+    error (``(command - error)' = speed``).
+    """
+    a, b = _cascade_matrices(tunings, inertia)
+    count = len(tunings)
+    full = np.zeros((count, 6, 8))
+    full[:, :5, :5], full[:, :5, 6:] = a, b
+    full[:, 5, 4] = 1.0
+    ad, bd = _zoh(full[:, :, :6], full[:, :, 6:], step)
+    blocks = np.concatenate([ad, bd], axis=2)                           # (c, 6, 8)
+    rows = np.arange(6)[:, None, None] * count + np.arange(count)[None, None, :]
+    cols = np.arange(8)[None, :, None] * count + np.arange(count)[None, None, :]
+    matrix = scipy.sparse.csr_matrix(
+        (blocks.transpose(1, 2, 0).ravel(), (np.broadcast_to(rows, (6, 8, count)).ravel(),
+                                             np.broadcast_to(cols, (6, 8, count)).ravel())),
+        shape=(6 * count, 8 * count))
+    matrix.eliminate_zeros()
+    return matrix
+
+
+def _cascade_matrices(tunings, inertia):
+    """Continuous ``A`` (c, 5, 5) and ``B`` (c, 5, 2) of :func:`closed_loop` for c channels.
+
+    The equations of :func:`closed_loop` written out (state order
+    :data:`STATES`, inputs command acceleration and disturbance);
+    ``tests/test_servo_batch.py`` checks them against python-control's.
+    """
+    kp, kvff, kv, ti, bandwidth, feedforward = np.array(
+        [[t.position_gain_per_s, t.velocity_feedforward, t.velocity_gain_nm_s, t.velocity_integral_time_s,
+          t.current_bandwidth_rad_s, t.torque_feedforward * t.inertia_kgm2] for t in tunings]).T
+    zero, one = np.zeros(len(tunings)), np.ones(len(tunings))
+    a = np.zeros((len(tunings), 5, 5))
+    b = np.zeros((len(tunings), 5, 2))
+    b[:, 0, 0] = 1.0                                            # command speed' = command acceleration
+    a[:, 1] = np.stack([one, zero, zero, zero, -one], axis=1)   # error' = command speed - speed
+    a[:, 2] = np.stack([kvff, kp, zero, zero, -one], axis=1)    # integral' = speed error
+    # torque' = bandwidth (kv (speed error + integral / ti) + feed-forward acceleration - torque)
+    a[:, 3] = bandwidth[:, None] * np.stack([kv * kvff, kv * kp, kv / ti, -one, -kv], axis=1)
+    b[:, 3, 0] = bandwidth * feedforward
+    a[:, 4, 3], b[:, 4, 1] = 1.0 / inertia, -1.0 / inertia      # inertia speed' = torque - disturbance
+    return a, b
+
+
+def _zoh(a, b, step):
+    """Exact discretisation for held inputs: ``expm([[A, B], [0, 0]] step)``, vectorised.
+
+    Scaling and squaring with a Taylor series of degree 18 after scaling
+    to norm 1/2 (truncation below 1e-22, far under rounding).
+    """
+    count, n, m = b.shape
+    augmented = np.zeros((count, n + m, n + m))
+    augmented[:, :n, :n], augmented[:, :n, n:] = a * step, b * step
+    norm = float(np.max(np.sum(np.abs(augmented), axis=2)))
+    squarings = max(0, math.ceil(math.log2(norm / 0.5))) if norm > 0 else 0
+    scaled = augmented / 2.0 ** squarings
+    identity = np.eye(n + m)
+    result = identity + scaled / 18.0
+    for order in range(17, 0, -1):
+        result = identity + scaled @ result / order
+    for _ in range(squarings):
+        result = result @ result
+    return result[:, :n, :n], result[:, :n, n:]
