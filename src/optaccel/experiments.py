@@ -348,7 +348,10 @@ def _planned_job(params, profiles_by_kind, axes, inertia_setting, *, settle_s, s
         arrays["position"].append(joint_to_motor(params, q)[:, columns])
         arrays["acceleration"].append(motor_acceleration)
         arrays["load"].append(load_torque(params, q, qd, qdd)[:, columns])
-        arrays["inertia"].append(plant_inertia(reflected_inertia(params, q)[:, columns], motor_acceleration))
+        # the weighted mean needs the inertia only where an axis accelerates (and the first sample)
+        used = np.flatnonzero(np.any(motor_acceleration != 0.0, axis=1) | (np.arange(time.size) == 0))
+        arrays["inertia"].append(plant_inertia(reflected_inertia(params, q[used])[:, columns],
+                                               motor_acceleration[used]))
     return dict(arrays, kinds=kinds, time=time, samples=time.size, columns=columns, period=period,
                 tunings=tuple(tunings[c] for c in columns), ratios=transmission_ratios(params))
 
@@ -454,17 +457,32 @@ def single_axis(params=None, *, axis="horizontal", start_pose=FIG8_START_POSE, e
         When a profile cannot make the move in ``tf``.
     """
     params = load_parameters() if params is None else params
+    start, end_value, limits = _single_axis_move(params, axis, start_pose, end_pose)
+    return _axis_move(params, axis, start, end_value, tf, limits, settle_s=settle_s, substeps=substeps,
+                      inertia_setting=inertia_setting)
+
+
+def _single_axis_move(params, axis, start_pose, end_pose):
+    """Start joints, end value and limits of :func:`single_axis`'s move."""
     if axis not in AXES:
         raise ValueError(f"axis must be one of {AXES}, got {axis!r}")
     start = inverse_kinematics(params, start_pose)
     end_value = inverse_kinematics(params, end_pose)[AXES.index(axis)]
-    return _axis_move(params, axis, start, end_value, tf, axis_limits(params)[AXES.index(axis)],
-                      settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+    return start, end_value, axis_limits(params)[AXES.index(axis)]
 
 
 def _axis_move(params, axis, start, end_value, tf, limits, *, settle_s, substeps, skip_infeasible=False,
                inertia_setting=1.0):
     """One joint from ``start`` to ``end_value`` in ``tf``, the others held; see :func:`single_axis`."""
+    profiles = _axis_profiles(params, axis, start, end_value, tf, limits, skip_infeasible=skip_infeasible)
+    moves = (_simulate(params, profiles, (axis,), settle_s=settle_s, substeps=substeps,
+                       inertia_setting=inertia_setting) if profiles else {})
+    return SingleAxisExperiment(axis=axis, theta0=float(start[AXES.index(axis)]), thetaf=float(end_value),
+                                tf=float(tf), limits=limits, moves=moves)
+
+
+def _axis_profiles(params, axis, start, end_value, tf, limits, *, skip_infeasible=False):
+    """The joint profiles of :func:`_axis_move`, by kind (infeasible kinds left out if skipped)."""
     column = AXES.index(axis)
     end = np.array(start, dtype=float)
     end[column] = end_value
@@ -479,10 +497,7 @@ def _axis_move(params, axis, start, end_value, tf, limits, *, settle_s, substeps
         except InfeasibleError:
             if not skip_infeasible:
                 raise
-    moves = (_simulate(params, profiles, (axis,), settle_s=settle_s, substeps=substeps,
-                       inertia_setting=inertia_setting) if profiles else {})
-    return SingleAxisExperiment(axis=axis, theta0=float(start[column]), thetaf=float(end_value),
-                                tf=float(tf), limits=limits, moves=moves)
+    return profiles
 
 
 def via_velocities(joint_points, durations):

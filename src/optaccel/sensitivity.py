@@ -20,15 +20,18 @@ import math
 from dataclasses import dataclass
 
 from optaccel.experiments import (
+    FIG8_DURATION_S,
+    FIG8_END_POSE,
     FIG8_START_POSE,
     FIGURE_AXES,
     KINDS,
     SETTLE_S,
     TIE_PCT,
-    _axis_move,
+    _axis_profiles,
+    _simulate_jobs,
+    _single_axis_move,
     axis_limits,
     gate_move,
-    single_axis,
 )
 from optaccel.kinematics import inverse_kinematics
 from optaccel.parameters import AXES, assumed_parameters, load_parameters
@@ -103,17 +106,14 @@ class SensitivityStudy:
         return tuple(c for c in self.cases if c.holds is None)
 
 
-def _figure_cases(label, params, settle_s, substeps, inertia_setting=1.0):
-    """Figs. 8 and 10-12 with the given parameters, as sensitivity cases."""
-    cases = []
-    options = dict(settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
-    fig8 = single_axis(params, **options).peak_torque_pct()
-    cases.append(SensitivityCase(label, "fig8", FIGURE_AXES["fig8"], fig8))
-    gate = gate_move(params, **options)
-    for figure in ("fig10", "fig11", "fig12"):
-        axis = FIGURE_AXES[figure]
-        cases.append(SensitivityCase(label, figure, axis, gate.peak_torque_pct(axis)))
-    return cases
+def _figure_jobs(params, settle_s, substeps, inertia_setting=1.0):
+    """Fig. 8's simulation job (for a batch) and the gate move's Figs. 10-12 peaks."""
+    axis = FIGURE_AXES["fig8"]
+    start, end_value, limits = _single_axis_move(params, axis, FIG8_START_POSE, FIG8_END_POSE)
+    job = (params, _axis_profiles(params, axis, start, end_value, FIG8_DURATION_S, limits), (axis,),
+           inertia_setting)
+    gate = gate_move(params, settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+    return job, {figure: gate.peak_torque_pct(FIGURE_AXES[figure]) for figure in ("fig10", "fig11", "fig12")}
 
 
 def _skipped_cases(label, note):
@@ -159,20 +159,32 @@ def parameter_sensitivity(paths=None, factors=(0.5, 1.5), *, settle_s=SETTLE_S, 
     if paths is None:
         paths = [p for p in assumed_parameters() if p not in ("geometry.lb", "geometry.ld")]
         paths.append(INERTIA_SETTING)
-    cases = []
+    variants = []                         # (label, Fig. 8 job or None, gate peaks or the reason)
     for path in paths:
         for factor in factors:
             label = f"{path} x {factor:g}"
             try:
                 if path == INERTIA_SETTING:
-                    cases.extend(_figure_cases(label, load_parameters(), settle_s, substeps, factor))
+                    job, gate = _figure_jobs(load_parameters(), settle_s, substeps, factor)
                 else:
                     scale = {p: factor for p in _LINKED_LENGTHS.get(path, (path,))}
-                    cases.extend(_figure_cases(label, load_parameters(scale=scale), settle_s, substeps))
+                    job, gate = _figure_jobs(load_parameters(scale=scale), settle_s, substeps)
+                variants.append((label, job, gate))
             except (ValueError, InfeasibleError) as error:
-                cases.extend(_skipped_cases(label, str(error)))
+                variants.append((label, None, str(error)))
             if progress is not None:
                 progress()
+    # every variant's Fig. 8 in one batch
+    jobs = [job for _, job, _ in variants if job is not None]
+    fig8 = iter(_simulate_jobs(jobs, settle_s=settle_s, substeps=substeps, histories=False))
+    cases = []
+    for label, job, gate in variants:
+        if job is None:
+            cases.extend(_skipped_cases(label, gate))
+            continue
+        axis = FIGURE_AXES["fig8"]
+        cases.append(SensitivityCase(label, "fig8", axis, {kind: peaks[axis] for kind, peaks in next(fig8).items()}))
+        cases.extend(SensitivityCase(label, figure, FIGURE_AXES[figure], gate[figure]) for figure in gate)
     return SensitivityStudy(tuple(cases))
 
 
@@ -208,7 +220,7 @@ def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
     params = load_parameters() if params is None else params
     start = inverse_kinematics(params, FIG8_START_POSE)
     base_limits = axis_limits(params)
-    cases = []
+    labels, jobs = [], []
     for axis in axes:
         k = AXES.index(axis)
         stroke = params.axis(axis)
@@ -221,12 +233,19 @@ def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
                 limits = dataclasses.replace(base_limits[k], vmax=base_limits[k].vmax * vmax_fraction)
                 shortest = min_time(begin, end, vmax=limits.vmax, amax=limits.amax)
                 for ratio in duration_ratios:
-                    label = (f"{axis}: distance {fraction:g} x stroke, tf {ratio:g} x shortest, "
-                             f"vmax {vmax_fraction:g} x rated")
-                    result = _axis_move(params, axis, q0, end, ratio * shortest, limits,
-                                        settle_s=settle_s, substeps=substeps, skip_infeasible=True)
-                    peaks = {kind: math.nan for kind in KINDS} | result.peak_torque_pct()
-                    missing = [kind for kind in KINDS if kind not in result.moves]
-                    note = f"infeasible in tf: {', '.join(missing)}" if missing else ""
-                    cases.append(SensitivityCase(label, "fig8", axis, peaks, note))
+                    labels.append((f"{axis}: distance {fraction:g} x stroke, tf {ratio:g} x shortest, "
+                                   f"vmax {vmax_fraction:g} x rated", axis))
+                    jobs.append((params, _axis_profiles(params, axis, q0, end, ratio * shortest, limits,
+                                                        skip_infeasible=True), (axis,), 1.0))
+    # all moves in few batches (a move without any feasible profile has nothing to simulate)
+    simulated = iter(_simulate_jobs([job for job in jobs if job[1]], settle_s=settle_s, substeps=substeps,
+                                    histories=False))
+    cases = []
+    for (label, axis), job in zip(labels, jobs):
+        peaks = next(simulated) if job[1] else {}
+        missing = [kind for kind in KINDS if kind not in peaks]
+        note = f"infeasible in tf: {', '.join(missing)}" if missing else ""
+        cases.append(SensitivityCase(label, "fig8", axis,
+                                     {kind: math.nan for kind in KINDS} | {k: v[axis] for k, v in peaks.items()},
+                                     note))
     return SensitivityStudy(tuple(cases))

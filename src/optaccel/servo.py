@@ -646,7 +646,7 @@ def simulate_batch(tunings, planned_position_rad, planned_acceleration_rad_s2, l
     block = np.empty((BATCH_BLOCK_STEPS + 1, size + 2, channels))
     rows = block.reshape(BATCH_BLOCK_STEPS + 1, -1)
     torque_row, speed_row = STATES.index("motor_torque"), STATES.index("motor_speed")
-    for start in range(0, samples, BATCH_BLOCK_STEPS):
+    for start in range(0, samples - 1, BATCH_BLOCK_STEPS):
         stop = min(start + BATCH_BLOCK_STEPS, samples - 1)      # samples start .. stop
         span, count = slice(start, stop + 1), stop - start
         disturbance = (load[:, span, :] - acceleration[:, span, :] * share).transpose(1, 0, 2).reshape(
