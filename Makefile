@@ -30,6 +30,7 @@ notebooks: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_planner.py
+	$(BIN)/python benchmarks/bench_simulation.py
 
 # Re-resolve the lock from pyproject's dependencies (needs the package registry).
 lock:
