@@ -124,6 +124,7 @@ def check_agreement(planned_jobs, labels, substeps):
             for axis in range(width):
                 expected, actual = reference[k * width + axis], response.response(row, axis)
                 message = f"{label}, {kind}, {expected.name}"
+                assert actual.name == expected.name, message
                 assert actual.time_s.shape == expected.time_s.shape, message
                 np.testing.assert_allclose(actual.time_s, expected.time_s, rtol=1e-15, atol=0, err_msg=message)
                 np.testing.assert_allclose(actual.torque_pct, expected.torque_pct, rtol=0,
@@ -192,3 +193,26 @@ def test_invalid_batch_input_is_rejected():
         simulate_batch([tuning], good, good, good + np.nan, period_s=1e-3, substeps=4)
     with pytest.raises(ValueError, match="histories"):
         simulate_batch([tuning], good, good, good, period_s=1e-3, substeps=4, histories=False).response(0, 0)
+
+
+def test_linearisation_over_the_studies_range(params):
+    """Bound the linear model's error against the nonlinear plant over the move study's range.
+
+    Subsample of :func:`optaccel.sensitivity.move_sensitivity`'s range:
+    the three axes, strokes 5 % and 60 %, 1.05 x and 4 x the shortest time
+    (4 x on the short stroke only: the nonlinear integration of a long
+    slow move takes minutes), the traditional T curve (its acceleration
+    jumps are the hardest case).  Measured: at most 3.95 % of rated
+    anywhere and 0.71 percentage points on the peak, both on the vertical
+    axis over 60 % of its stroke in 1.05 x its shortest time (its gravity
+    load changes along the stroke).
+    Tolerance: 4.5 % anywhere, 1.0 percentage point on the peak.
+    """
+    from optaccel.sensitivity import linearisation_error
+
+    checks = linearisation_error(params, moves=((0.05, 1.05), (0.6, 1.05), (0.05, 4.0)))
+    assert len(checks) == 9
+    worst = max(checks, key=lambda c: c.max_difference_pct)
+    assert worst.max_difference_pct < 4.5, worst
+    assert max(c.peak_difference_pct for c in checks) < 1.0, checks
+    assert worst.max_difference_pct > 0.1, worst  # the two models do differ: the check can fail

@@ -386,7 +386,7 @@ def _run_batch(jobs, planned, batch, results, *, substeps, histories):
         if results[i] is None:
             results[i] = {}
         if not histories:
-            results[i][kind] = dict(zip(response.names, response.peak_torque_pct[row].tolist()))
+            results[i][kind] = dict(zip(response.names[row], response.peak_torque_pct[row].tolist()))
             continue
         mine = [response.response(row, axis) for axis in range(len(plan_["columns"]))]
         actual = plan_["joints"][k].copy()

@@ -6,6 +6,9 @@
   by +-50 %.
 * :func:`move_sensitivity` -- single-axis moves of other distances,
   durations and velocity limits.
+* :func:`linearisation_error` -- the drives' linear model (averaged
+  inertia, load evaluated on the plan) against a nonlinear plant over
+  the range of :func:`move_sensitivity`.
 
 Each case records the peak torque of every profile and whether the
 optimal T curve has the lowest (:attr:`SensitivityCase.holds`).  The
@@ -18,6 +21,8 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
+
+import numpy as np
 
 from optaccel.experiments import (
     FIG8_DURATION_S,
@@ -43,6 +48,8 @@ __all__ = [
     "SensitivityStudy",
     "parameter_sensitivity",
     "move_sensitivity",
+    "LinearisationCheck",
+    "linearisation_error",
 ]
 
 
@@ -249,3 +256,146 @@ def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
                                      {kind: math.nan for kind in KINDS} | {k: v[axis] for k, v in peaks.items()},
                                      note))
     return SensitivityStudy(tuple(cases))
+
+
+@dataclass(frozen=True)
+class LinearisationCheck:
+    """The drives' linear model beside a nonlinear plant on one single-axis move.
+
+    Attributes
+    ----------
+    label : str
+        The move, as in :func:`move_sensitivity`.
+    axis : str
+        The axis moved.
+    kind : str
+        The profile.
+    max_difference_pct : float
+        Largest ``|torque %|`` difference over the simulation [% of rated].
+    peak_difference_pct : float
+        Difference of the two peaks ``|torque %|`` [percentage points].
+    """
+
+    label: str
+    axis: str
+    kind: str
+    max_difference_pct: float
+    peak_difference_pct: float
+
+
+def linearisation_error(params=None, *, axes=("horizontal", "waist", "vertical"),
+                        moves=((0.05, 1.05), (0.6, 1.05), (0.6, 4.0)), kinds=("traditional_t",),
+                        settle_s=SETTLE_S, substeps=2):
+    """The linear drive model against a ``control.nlsys`` on the actual state.
+
+    The nonlinear plant has the inertia and the holding (gravity) torque
+    of the *actual* joint position (the other joints held at Fig. 8's
+    start), viscous friction and a Coulomb friction smoothed over 1 rad/s
+    of motor speed; the linear model (:func:`optaccel.servo.simulate_batch`)
+    gets the same load evaluated along the plan and the acceleration-
+    weighted inertia -- the linearisation of :mod:`optaccel.servo`, on
+    moves of the range of :func:`move_sensitivity`.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    axes : sequence of str
+        Axes moved, each alone, centred on its stroke.
+    moves : sequence of (float, float)
+        ``(distance as a fraction of the stroke, tf over the shortest
+        time)`` pairs.
+    kinds : sequence of str
+        Profiles (of :data:`optaccel.experiments.KINDS`); the traditional
+        T curve's acceleration jumps are the hardest case.
+    settle_s, substeps : float, int
+        As for :func:`move_sensitivity`; the nonlinear integration's
+        largest step is one simulation step.
+
+    Returns
+    -------
+    tuple of LinearisationCheck
+        One per axis, move and kind (kinds infeasible in ``tf`` left out).
+    """
+    import control as ct
+
+    from optaccel.dynamics import gravity_torque, reflected_inertia, transmission_ratios
+    from optaccel.experiments import _sample_then_rest, plan_profile
+    from optaccel.servo import drive_tunings, plant_inertia, reference_commands, simulate_batch
+
+    params = load_parameters() if params is None else params
+    start = inverse_kinematics(params, FIG8_START_POSE)
+    period = params.controller_period_s
+    step = period / substeps
+    tunings, ratios, limits = drive_tunings(params), transmission_ratios(params), axis_limits(params)
+    checks = []
+    for axis in axes:
+        k = AXES.index(axis)
+        tuning, ratio, friction_data = tunings[k], ratios[k], params.axis(axis).friction
+        stroke = params.axis(axis)
+        middle, span = 0.5 * (stroke.stroke_min + stroke.stroke_max), stroke.stroke_max - stroke.stroke_min
+        table = np.linspace(stroke.stroke_min, stroke.stroke_max, 4001)
+        poses = np.tile(start, (table.size, 1))
+        poses[:, k] = table
+        inertia_table = reflected_inertia(params, poses)[:, k]
+        holding_table = gravity_torque(params, poses)[:, k]
+
+        def inertia(q, inertia_table=inertia_table, table=table):
+            return np.interp(q, table, inertia_table)
+
+        def holding(q, holding_table=holding_table, table=table):
+            return np.interp(q, table, holding_table)
+
+        def friction(speed, friction_data=friction_data):
+            return friction_data.viscous_nm_s_per_rad * speed + friction_data.coulomb_nm * np.tanh(speed)
+
+        for fraction, duration_ratio in moves:
+            begin, end = middle - 0.5 * fraction * span, middle + 0.5 * fraction * span
+            tf = duration_ratio * min_time(begin, end, vmax=limits[k].vmax, amax=limits[k].amax)
+            periods = math.ceil((tf + settle_s) / period - 1e-9)
+            t = np.arange(periods * substeps + 1) * step
+            label = f"{axis}: distance {fraction:g} x stroke, tf {duration_ratio:g} x shortest"
+            for kind in kinds:
+                try:
+                    profile = plan_profile(kind, begin, end, tf, limits[k])
+                except InfeasibleError:
+                    continue
+                position, velocity, acceleration = _sample_then_rest(profile, t)
+                load = ((inertia(position) - tuning.rotor_inertia_kgm2) * acceleration * ratio
+                        + holding(position) + friction(velocity * ratio))
+                linear = simulate_batch([tuning], (position * ratio)[None, :, None],
+                                        (acceleration * ratio)[None, :, None], load[None, :, None],
+                                        period_s=period, substeps=substeps,
+                                        plant_inertia_kgm2=[[plant_inertia(inertia(position), acceleration)]])
+                nonlinear = _nonlinear_torque_pct(tuning, ratio, inertia, holding, friction,
+                                                  reference_commands(position[::substeps] * ratio, period),
+                                                  t, position[0], period, ct)
+                linear_pct = linear.torque_pct[0, :, 0]
+                checks.append(LinearisationCheck(
+                    label, axis, kind, float(np.max(np.abs(linear_pct - nonlinear))),
+                    float(abs(np.max(np.abs(linear_pct)) - np.max(np.abs(nonlinear))))))
+    return tuple(checks)
+
+
+def _nonlinear_torque_pct(tuning, ratio, inertia, holding, friction, command, t, q0, period, ct):
+    """Torque % of the cascade around a plant with the actual state's inertia and gravity."""
+    def update(time, x, u, _params):
+        command_speed, following_error, integral, torque, speed, motor_position = x
+        acceleration_command = command[min(int(time / period * (1 + 1e-12)), command.size - 1)]
+        speed_error = (tuning.position_gain_per_s * following_error
+                       + tuning.velocity_feedforward * command_speed - speed)
+        reference = (tuning.velocity_gain_nm_s * (speed_error + integral / tuning.velocity_integral_time_s)
+                     + tuning.torque_feedforward * tuning.inertia_kgm2 * acceleration_command)
+        q = motor_position / ratio
+        return [acceleration_command, command_speed - speed, speed_error,
+                tuning.current_bandwidth_rad_s * (reference - torque),
+                (torque - holding(q) - friction(speed)) / inertia(q), speed]
+
+    plant = ct.nlsys(update, lambda time, x, u, _params: x[3], inputs=0, outputs=1, states=6,
+                     name=f"nonlinear_{tuning.name}")
+    hold = holding(q0)
+    initial = [0.0, 0.0, hold * tuning.velocity_integral_time_s / tuning.velocity_gain_nm_s, hold, 0.0,
+               q0 * ratio]
+    response = ct.input_output_response(plant, t, 0.0, initial, solve_ivp_kwargs=dict(
+        max_step=t[1] - t[0], rtol=1e-7, atol=1e-9))
+    return np.ravel(response.outputs) / tuning.rated_torque_nm * 100.0

@@ -58,6 +58,33 @@ finds there -- a fixed setting, so where the arm's inertia differs the
 feed-forward is off and the feedback makes up the difference, as on the
 real robot.
 
+**Two paths, one model.**  :func:`simulate_axes` is the per-move path:
+python-control builds each axis's cascade (:func:`closed_loop`),
+discretises it and simulates it -- about 70 ms per move of Fig. 8's
+length, mostly Python per time step and per system.  The batch path
+:func:`simulate_batch` runs N moves of k axes at once (the sensitivity
+studies, thousands of moves): the same cascade with its matrices written
+out (``_cascade_matrices``, checked against :func:`closed_loop`), the
+same exact discretisation for held inputs (``expm`` of the augmented
+matrix, vectorised over the moves), and the recursion ``x[j+1] = Ad x[j]
++ Bd u[j]`` of every move and axis in one step: one block-diagonal sparse
+matrix-vector product per time step, over time blocks of
+:data:`BATCH_BLOCK_STEPS` steps whose buffer is reused (fresh memory is
+slow to touch on this machine; the histories are optional, so a batch's
+memory does not grow with N beyond its inputs).  Moves of different
+durations are padded with rest and keep their own length; the per-move
+path stays the reference (``tests/test_servo_batch.py``: equal to about
+1e-9 % of rated torque).
+
+*Why a recursion and not an FFT convolution* (measured on the 2-core
+machine while other jobs ran, 1000 channels): the recursion's step costs
+190 us as a sparse product (350 us as a broadcast multiply-sum, 510 us as
+batched ``matmul``), about 2.5 ms per move of 10 801 samples in all; an
+FFT convolution needs at least 11 real FFTs of 2^15 points per move (two
+inputs, six impulse responses, three outputs), 450-870 us each, so 5-10
+ms per move -- and each move has its own plant inertia, hence its own
+impulse responses, which cost a recursion of the same length to compute.
+
 This module holds the drives only: plans come from :mod:`optaccel.planner`
 and :mod:`optaccel.comparators`, loads from :mod:`optaccel.dynamics`, and
 :mod:`optaccel.experiments` puts them together.
@@ -491,8 +518,8 @@ class BatchResponse:
 
     Attributes
     ----------
-    names : tuple of str
-        Axis names, one per column.
+    names : tuple of tuple of str
+        Each move's axis names, one per column.
     time_s : ndarray, shape (n,)
         The longest move's time [s], from 0; move ``i``'s own time base is
         ``time_s[:lengths[i]]``.
@@ -539,10 +566,11 @@ class BatchResponse:
         """
         if self.torque_pct is None:
             raise ValueError("response needs the histories: simulate with histories=True")
-        k = self.names.index(axis) if isinstance(axis, str) else int(axis)
+        names = self.names[move]
+        k = names.index(axis) if isinstance(axis, str) else int(axis)
         n = int(self.lengths[move])
         return ServoResponse(
-            name=self.names[k], time_s=self.time_s[:n],
+            name=names[k], time_s=self.time_s[:n],
             **{name: getattr(self, name)[move, :n, k] for name in _HISTORIES},
             rated_torque_nm=float(self.rated_torque_nm[move, k]))
 
@@ -686,7 +714,8 @@ def simulate_batch(tunings, planned_position_rad, planned_acceleration_rad_s2, l
             for name, value in values.items():
                 out[name][:, span, :] = np.where(inside, value, np.nan).reshape(
                     count + 1, moves, width).transpose(1, 0, 2)
-    return BatchResponse(names=tuple(t.name for t in rows_of_tunings[0]), time_s=np.arange(samples) * step,
+    return BatchResponse(names=tuple(tuple(t.name for t in row) for row in rows_of_tunings),
+                         time_s=np.arange(samples) * step,
                          lengths=lengths, peak_torque_pct=(peak_torque / rated * 100.0).reshape(moves, width),
                          peak_tracking_error_rad=peak_tracking.reshape(moves, width),
                          rated_torque_nm=rated.reshape(moves, width), **(out or {}))
