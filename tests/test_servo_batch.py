@@ -214,5 +214,6 @@ def test_linearisation_over_the_studies_range(params):
     assert len(checks) == 9
     worst = max(checks, key=lambda c: c.max_difference_pct)
     assert worst.max_difference_pct < 4.5, worst
+    assert worst.axis == "vertical", worst  # 34_sensitivity.ipynb runs this axis as the worst case
     assert max(c.peak_difference_pct for c in checks) < 1.0, checks
     assert worst.max_difference_pct > 0.1, worst  # the two models do differ: the check can fail

@@ -65,7 +65,7 @@ class BenchmarkResult:
 
     @property
     def batch_speedup(self):
-        """Ruckig's time per move over ``plan_batch``'s per segment (target: at least 10)."""
+        """Ruckig's time per move over ``plan_batch``'s per segment (goal >= 10)."""
         return self.ruckig_us * 1e3 / self.batch_ns
 
     def table(self):
@@ -92,7 +92,23 @@ def _best_of(repeats, function):
 
 
 def run_benchmark(per_call_moves=20_000, batch_segments=1_000_000, repeats=5, seed=1):
-    """Time the planners and Ruckig on the same moves; returns a :class:`BenchmarkResult`."""
+    """Time the planners and Ruckig on the same moves.
+
+    Parameters
+    ----------
+    per_call_moves : int
+        Moves timed one call each (``plan`` and Ruckig).
+    batch_segments : int
+        Segments of the ``plan_batch`` call.
+    repeats : int
+        Each timing is the best of this many runs.
+    seed : int
+        Seed of :func:`optaccel.sampling.random_moves`.
+
+    Returns
+    -------
+    BenchmarkResult
+    """
     from ruckig import InputParameter, Ruckig, RuckigError, Trajectory
 
     batch = random_moves(np.random.default_rng(seed), batch_segments)
@@ -187,7 +203,7 @@ class SimulationBenchmark:
 
 
 def fig8_kind_moves(count, seed=2):
-    """Inputs of ``count`` seeded single-axis moves of the Fig. 8 kind for the simulation benchmark.
+    """Inputs of ``count`` seeded single-axis moves of the Fig. 8 kind.
 
     Parameters
     ----------

@@ -55,7 +55,7 @@ __all__ = [
 
 @dataclass(frozen=True)
 class SensitivityCase:
-    """One variant of the model or the move, and whether the paper's claim holds.
+    """One variant of the model or the move; does the claim hold?
 
     Attributes
     ----------
@@ -79,14 +79,17 @@ class SensitivityCase:
 
     @property
     def margin_pct(self):
-        """Lowest other peak minus the optimal T's [percentage points]; NaN if not comparable."""
+        """Lowest other peak minus the optimal T's [points]; NaN if none."""
         optimal = self.peak_torque_pct.get("optimal_t", math.nan)
         others = [v for k, v in self.peak_torque_pct.items() if k != "optimal_t" and math.isfinite(v)]
         return min(others) - optimal if others and math.isfinite(optimal) else math.nan
 
     @property
     def holds(self):
-        """True if the optimal T has the lowest peak (ties within :data:`TIE_PCT`), None if not comparable."""
+        """True if the optimal T has the lowest peak, None if not comparable.
+
+        Ties within :data:`TIE_PCT` count as lowest.
+        """
         margin = self.margin_pct
         return None if math.isnan(margin) else bool(margin >= -TIE_PCT)
 
@@ -109,7 +112,7 @@ class SensitivityStudy:
 
     @property
     def skipped(self):
-        """The cases that could not be compared (invalid variant or infeasible profile)."""
+        """The cases not compared (invalid variant or infeasible profile)."""
         return tuple(c for c in self.cases if c.holds is None)
 
 
@@ -260,7 +263,7 @@ def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
 
 @dataclass(frozen=True)
 class LinearisationCheck:
-    """The drives' linear model beside a nonlinear plant on one single-axis move.
+    """The drives' linear model beside a nonlinear plant on one move.
 
     Attributes
     ----------
@@ -286,7 +289,7 @@ class LinearisationCheck:
 def linearisation_error(params=None, *, axes=("horizontal", "waist", "vertical"),
                         moves=((0.05, 1.05), (0.6, 1.05), (0.6, 4.0)), kinds=("traditional_t",),
                         settle_s=SETTLE_S, substeps=2):
-    """The linear drive model against a ``control.nlsys`` on the actual state.
+    """The linear drive model against a nonlinear plant (``nlsys``).
 
     The nonlinear plant has the inertia and the holding (gravity) torque
     of the *actual* joint position (the other joints held at Fig. 8's

@@ -172,7 +172,7 @@ class DriveTuning:
 
 
 def nominal_joint_position(params):
-    """The pose where the drives' inertia is set: the middle of the working area.
+    """The pose where the drives' inertia is set: mid working area.
 
     Parameters
     ----------
@@ -387,12 +387,12 @@ class ServoResponse:
 
     @property
     def rms_torque_pct(self):
-        """Root mean square of ``torque_pct`` over the time span [%] (motor heating)."""
+        """RMS of ``torque_pct`` over the time span [%] (motor heating)."""
         return float(np.sqrt(_time_mean(self.time_s, self.torque_pct ** 2)))
 
     @property
     def energy_j(self):
-        """Positive mechanical work of the motor, integral of ``max(torque * speed, 0)`` [J]."""
+        """Positive mechanical work, integral of ``max(torque speed, 0)`` [J]."""
         power = np.maximum(self.motor_torque_nm * self.motor_speed_rad_s, 0.0)
         return float(_time_mean(self.time_s, power) * (self.time_s[-1] - self.time_s[0]))
 
@@ -403,7 +403,7 @@ class ServoResponse:
 
     @property
     def peak_torque_rate_pct_s(self):
-        """Largest ``|d torque_pct / dt|`` [%/s]: how hard the drive jerks the mechanism."""
+        """Largest ``|d torque_pct / dt|`` [%/s]: how hard the drive jerks."""
         return float(np.max(np.abs(np.diff(self.torque_pct) / np.diff(self.time_s))))
 
 
