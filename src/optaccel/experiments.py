@@ -318,14 +318,19 @@ def _simulate_jobs(jobs, *, settle_s, substeps, histories=True):
     for index, job in enumerate(jobs):
         by_width.setdefault(len(job[2]), []).append(index)
     for width, indices in by_width.items():
-        batch, size = [], 0
+        # longest first, and a new batch before padding would simulate over 1.5 x the jobs' own samples
+        indices = sorted(indices, key=lambda i: -planned[i]["samples"])
+        batch, rows, size = [], 0, 0
         for index in indices:
-            cost = width * len(planned[index]["kinds"]) * planned[index]["samples"]
-            if batch and size + cost > JOB_BATCH_SAMPLES:
+            count = width * len(planned[index]["kinds"])
+            own = count * planned[index]["samples"]
+            longest = planned[batch[0]]["samples"] if batch else planned[index]["samples"]
+            if batch and (longest * (rows + count) > 1.5 * (size + own)
+                          or longest * (rows + count) > JOB_BATCH_SAMPLES):
                 _run_batch(jobs, planned, batch, results, substeps=substeps, histories=histories)
-                batch, size = [], 0
+                batch, rows, size = [], 0, 0
             batch.append(index)
-            size += cost
+            rows, size = rows + count, size + own
         _run_batch(jobs, planned, batch, results, substeps=substeps, histories=histories)
     return results
 
@@ -347,7 +352,11 @@ def _planned_job(params, profiles_by_kind, axes, inertia_setting, *, settle_s, s
         arrays["joints"].append(q)
         arrays["position"].append(joint_to_motor(params, q)[:, columns])
         arrays["acceleration"].append(motor_acceleration)
-        arrays["load"].append(load_torque(params, q, qd, qdd)[:, columns])
+        # at rest after the move the load is constant: evaluated once, at the first sample at rest
+        rest = min(int(np.searchsorted(time, max(p.duration for p in profiles_by_kind[kind]), side="right")),
+                   time.size - 1)
+        load = load_torque(params, q[:rest + 1], qd[:rest + 1], qdd[:rest + 1])[:, columns]
+        arrays["load"].append(np.concatenate([load, np.repeat(load[-1:], time.size - rest - 1, axis=0)]))
         # the weighted mean needs the inertia only where an axis accelerates (and the first sample)
         used = np.flatnonzero(np.any(motor_acceleration != 0.0, axis=1) | (np.arange(time.size) == 0))
         arrays["inertia"].append(plant_inertia(reflected_inertia(params, q[used])[:, columns],
