@@ -21,7 +21,10 @@ gravity and friction; the S curve's jerk limit reaches ``amax`` in
 every :data:`SUBSTEPS`-th of the controller period, the load torques come
 from :func:`optaccel.dynamics.load_torque` along the plan of all four
 joints (so the axes couple), and the drives run on for :data:`SETTLE_S`
-after the move; peaks are taken over that whole time.
+after the move; peaks are taken over that whole time.  All profiles and
+axes of an experiment -- and, for the sensitivity studies, many
+experiments -- run as one batch of :func:`optaccel.servo.simulate_batch`,
+each keeping its own time base.
 
 **The gate move's continuous curve** is read as segment-wise planning in
 joint space: the four points are the segment ends, each segment gets one
