@@ -39,7 +39,12 @@ motion changes the torque only by ``(J(q) - J_plant) * (actual - planned
 acceleration)``, a product of two small terms.  ``tests/test_servo.py``
 bounds it against a ``control.nlsys`` whose plant inertia and gravity
 follow the actual configuration: within 1.5 % of rated torque at the
-traditional T curve's acceleration jumps.  In exchange every axis is a
+traditional T curve's acceleration jumps; over the sensitivity studies'
+range (strokes of 5 to 60 %, 1.05 to 4 times the shortest time)
+:func:`optaccel.sensitivity.linearisation_error` finds at most 3.9 % of
+rated and 0.7 percentage points on the peak (the vertical axis over a
+long stroke with little spare time; ``tests/test_servo_batch.py``).  In
+exchange every axis is a
 linear time-invariant system that python-control discretises exactly for
 held inputs (``control.sample_system``, ZOH) and simulates, all
 axes and profiles of an experiment at once, in a fraction of a second; an
