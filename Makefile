@@ -69,6 +69,7 @@ _build/html/index.html:
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_planner.py
+	$(BIN)/python benchmarks/bench_simulation.py
 
 # Re-resolve the lock from pyproject's dependencies (needs the package registry).
 lock:

@@ -27,7 +27,10 @@ gravity and friction; the S curve's jerk limit reaches ``amax`` in
 every :data:`SUBSTEPS`-th of the controller period, the load torques come
 from :func:`optaccel.dynamics.load_torque` along the plan of all four
 joints (so the axes couple), and the drives run on for :data:`SETTLE_S`
-after the move; peaks are taken over that whole time.
+after the move; peaks are taken over that whole time.  All profiles and
+axes of an experiment -- and, for the sensitivity studies, many
+experiments -- run as one batch of :func:`optaccel.servo.simulate_batch`,
+each keeping its own time base.
 
 **The gate move's continuous curve** is read as segment-wise planning in
 joint space: the four points are the segment ends, each segment gets one
@@ -77,7 +80,7 @@ from optaccel.parameters import AXES, load_parameters
 from optaccel.path import PathJointProfile, passing_times, path_limits, spline_path, tool_speed
 from optaccel.planner import InfeasibleError, min_time, plan
 from optaccel.profiles import SegmentedProfile
-from optaccel.servo import drive_tunings, plant_inertia, simulate_axes
+from optaccel.servo import drive_tunings, plant_inertia, simulate_batch
 
 __all__ = [
     "KINDS",
@@ -278,39 +281,133 @@ class MoveResult:
 def _simulate(params, profiles_by_kind, axes, *, settle_s, substeps, inertia_setting=1.0):
     """Simulate the named axes of the robot under each kind's joint profiles.
 
-    All kinds and axes run as one python-control system; the axes not
-    named follow their plan exactly (their load torques still couple).
+    The axes not named follow their plan exactly (their load torques still
+    couple).  One job of :func:`_simulate_jobs`.
     """
+    (results,) = _simulate_jobs([(params, profiles_by_kind, axes, inertia_setting)],
+                                settle_s=settle_s, substeps=substeps)
+    return results
+
+
+#: Channel-samples (moves x axes x samples) :func:`_simulate_jobs` plans and simulates at once:
+#: about 200 bytes each with the histories (400 MB), far less without.
+JOB_BATCH_SAMPLES = 1 << 21
+
+
+def _simulate_jobs(jobs, *, settle_s, substeps, histories=True):
+    """Simulate many experiments in few batches of :func:`optaccel.servo.simulate_batch`.
+
+    Parameters
+    ----------
+    jobs : sequence of tuple
+        ``(params, profiles_by_kind, axes, inertia_setting)`` each: the
+        robot, a dict of kind to its four joint profiles, the axes
+        simulated and the drives' inertia setting.
+    settle_s, substeps : float, int
+        As for :func:`single_axis`.
+    histories : bool
+        True: each job's result is a dict of kind to :class:`MoveResult`;
+        False: a dict of kind to a dict of axis to peak torque [%].
+
+    Returns
+    -------
+    list
+        One result per job, in order.  Each job keeps its own time base:
+        its move and ``settle_s`` after it, whatever the batch's longest.
+    """
+    planned = [_planned_job(*job, settle_s=settle_s, substeps=substeps) for job in jobs]
+    results = [None] * len(jobs)
+    # a batch holds jobs that simulate the same number of axes, up to JOB_BATCH_SAMPLES
+    by_width = {}
+    for index, job in enumerate(jobs):
+        by_width.setdefault(len(job[2]), []).append(index)
+    for width, indices in by_width.items():
+        # longest first, and a new batch before padding would simulate over 1.5 x the jobs' own samples
+        indices = sorted(indices, key=lambda i: -planned[i]["samples"])
+        batch, rows, size = [], 0, 0
+        for index in indices:
+            count = width * len(planned[index]["kinds"])
+            own = count * planned[index]["samples"]
+            longest = planned[batch[0]]["samples"] if batch else planned[index]["samples"]
+            if batch and (longest * (rows + count) > 1.5 * (size + own)
+                          or longest * (rows + count) > JOB_BATCH_SAMPLES):
+                _run_batch(jobs, planned, batch, results, substeps=substeps, histories=histories)
+                batch, rows, size = [], 0, 0
+            batch.append(index)
+            rows, size = rows + count, size + own
+        _run_batch(jobs, planned, batch, results, substeps=substeps, histories=histories)
+    return results
+
+
+def _planned_job(params, profiles_by_kind, axes, inertia_setting, *, settle_s, substeps):
+    """Plans, motor commands and loads of one job on its own time grid."""
     period = params.controller_period_s
     duration = max(p.duration for profiles in profiles_by_kind.values() for p in profiles)
     periods = math.ceil((duration + settle_s) / period - 1e-9)
     time = np.arange(periods * substeps + 1) * (period / substeps)
     columns = [AXES.index(a) for a in axes]
     tunings = drive_tunings(params, inertia_setting=inertia_setting)
-    planned = {}
-    for kind, profiles in profiles_by_kind.items():
-        samples = (_sample_then_rest(p, time) for p in profiles)
+    kinds = tuple(profiles_by_kind)
+    arrays = {name: [] for name in ("joints", "position", "acceleration", "load", "inertia")}
+    for kind in kinds:
+        samples = (_sample_then_rest(p, time) for p in profiles_by_kind[kind])
         q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*samples, strict=True))
         motor_acceleration = joint_to_motor(params, qdd)[:, columns]
-        planned[kind] = (q, joint_to_motor(params, q)[:, columns], motor_acceleration,
-                         load_torque(params, q, qd, qdd)[:, columns],
-                         plant_inertia(reflected_inertia(params, q)[:, columns], motor_acceleration))
-    kinds = tuple(profiles_by_kind)
-    stacked = [np.concatenate([planned[k][i] for k in kinds], axis=1) for i in (1, 2, 3)]
-    responses = simulate_axes([tunings[c] for _ in kinds for c in columns], *stacked,
-                              period_s=period, substeps=substeps,
-                              plant_inertia_kgm2=np.concatenate([planned[k][4] for k in kinds]))
-    ratios = transmission_ratios(params)
-    results = {}
-    for i, kind in enumerate(kinds):
-        mine = responses[i * len(columns):(i + 1) * len(columns)]
-        actual = planned[kind][0].copy()
-        for c, response in zip(columns, mine, strict=True):
-            actual[:, c] = response.motor_position_rad / ratios[c]
-        results[kind] = MoveResult(kind=kind, time_s=time, joint_profiles=tuple(profiles_by_kind[kind]),
-                                   planned_joints=planned[kind][0], actual_joints=actual,
-                                   responses={r.name: r for r in mine})
-    return results
+        arrays["joints"].append(q)
+        arrays["position"].append(joint_to_motor(params, q)[:, columns])
+        arrays["acceleration"].append(motor_acceleration)
+        # at rest after the move the load is constant: evaluated once, at the first sample at rest
+        rest = min(int(np.searchsorted(time, max(p.duration for p in profiles_by_kind[kind]), side="right")),
+                   time.size - 1)
+        load = load_torque(params, q[:rest + 1], qd[:rest + 1], qdd[:rest + 1])[:, columns]
+        arrays["load"].append(np.concatenate([load, np.repeat(load[-1:], time.size - rest - 1, axis=0)]))
+        # the weighted mean needs the inertia only where an axis accelerates (and the first sample)
+        used = np.flatnonzero(np.any(motor_acceleration != 0.0, axis=1) | (np.arange(time.size) == 0))
+        arrays["inertia"].append(plant_inertia(reflected_inertia(params, q[used])[:, columns],
+                                               motor_acceleration[used]))
+    return dict(arrays, kinds=kinds, time=time, samples=time.size, columns=columns, period=period,
+                tunings=tuple(tunings[c] for c in columns), ratios=transmission_ratios(params))
+
+
+def _run_batch(jobs, planned, batch, results, *, substeps, histories):
+    """Simulate the jobs ``batch`` (indices) together; store each job's result in ``results``."""
+    samples = max(planned[i]["samples"] for i in batch)
+    periods = {planned[i]["period"] for i in batch}
+    if len(periods) != 1:
+        # jobs of different controller periods cannot share a grid: one batch each
+        for i in batch:
+            _run_batch(jobs, planned, [i], results, substeps=substeps, histories=histories)
+        return
+    rows = [(i, kind_index) for i in batch for kind_index in range(len(planned[i]["kinds"]))]
+
+    def padded(name):
+        # pad with rest: the last sample (the plan at rest) held to the batch's grid
+        out = []
+        for i, k in rows:
+            values = planned[i][name][k]
+            out.append(np.concatenate([values, np.repeat(values[-1:], samples - len(values), axis=0)]))
+        return np.stack(out)
+
+    response = simulate_batch([planned[i]["tunings"] for i, _ in rows], padded("position"),
+                              padded("acceleration"), padded("load"), period_s=periods.pop(),
+                              substeps=substeps, histories=histories,
+                              plant_inertia_kgm2=np.stack([planned[i]["inertia"][k] for i, k in rows]),
+                              lengths=[planned[i]["samples"] for i, _ in rows])
+    for row, (i, k) in enumerate(rows):
+        job, plan_ = jobs[i], planned[i]
+        kind = plan_["kinds"][k]
+        if results[i] is None:
+            results[i] = {}
+        if not histories:
+            results[i][kind] = dict(zip(response.names[row], response.peak_torque_pct[row].tolist(), strict=True))
+            continue
+        mine = [response.response(row, axis) for axis in range(len(plan_["columns"]))]
+        actual = plan_["joints"][k].copy()
+        for c, axis_response in zip(plan_["columns"], mine, strict=True):
+            actual[:, c] = axis_response.motor_position_rad / plan_["ratios"][c]
+        results[i][kind] = MoveResult(kind=kind, time_s=plan_["time"], joint_profiles=tuple(job[1][kind]),
+                                      planned_joints=plan_["joints"][k], actual_joints=actual,
+                                      responses={r.name: r for r in mine})
 
 
 @dataclass(frozen=True)
@@ -376,18 +473,34 @@ def single_axis(params=None, *, axis="horizontal", start_pose=FIG8_START_POSE, e
         When a profile cannot make the move in ``tf``.
     """
     params = load_parameters() if params is None else params
+    kinds = _check_kinds(kinds)
+    start, end_value, limits = _single_axis_move(params, axis, start_pose, end_pose)
+    return _axis_move(params, axis, start, end_value, tf, limits, settle_s=settle_s, substeps=substeps,
+                      inertia_setting=inertia_setting, kinds=kinds)
+
+
+def _single_axis_move(params, axis, start_pose, end_pose):
+    """Start joints, end value and limits of :func:`single_axis`'s move."""
     if axis not in AXES:
         raise ValueError(f"axis must be one of {AXES}, got {axis!r}")
-    kinds = _check_kinds(kinds)
     start = inverse_kinematics(params, start_pose)
     end_value = inverse_kinematics(params, end_pose)[AXES.index(axis)]
-    return _axis_move(params, axis, start, end_value, tf, axis_limits(params)[AXES.index(axis)],
-                      settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting, kinds=kinds)
+    return start, end_value, axis_limits(params)[AXES.index(axis)]
 
 
 def _axis_move(params, axis, start, end_value, tf, limits, *, settle_s, substeps, skip_infeasible=False,
                inertia_setting=1.0, kinds=KINDS):
     """One joint from ``start`` to ``end_value`` in ``tf``, the others held; see :func:`single_axis`."""
+    profiles = _axis_profiles(params, axis, start, end_value, tf, limits, skip_infeasible=skip_infeasible,
+                              kinds=kinds)
+    moves = (_simulate(params, profiles, (axis,), settle_s=settle_s, substeps=substeps,
+                       inertia_setting=inertia_setting) if profiles else {})
+    return SingleAxisExperiment(axis=axis, theta0=float(start[AXES.index(axis)]), thetaf=float(end_value),
+                                tf=float(tf), limits=limits, moves=moves)
+
+
+def _axis_profiles(params, axis, start, end_value, tf, limits, *, skip_infeasible=False, kinds=KINDS):
+    """The joint profiles of :func:`_axis_move`, by kind (infeasible kinds left out if skipped)."""
     column = AXES.index(axis)
     end = np.array(start, dtype=float)
     end[column] = end_value
@@ -402,10 +515,7 @@ def _axis_move(params, axis, start, end_value, tf, limits, *, settle_s, substeps
         except InfeasibleError:
             if not skip_infeasible:
                 raise
-    moves = (_simulate(params, profiles, (axis,), settle_s=settle_s, substeps=substeps,
-                       inertia_setting=inertia_setting) if profiles else {})
-    return SingleAxisExperiment(axis=axis, theta0=float(start[column]), thetaf=float(end_value),
-                                tf=float(tf), limits=limits, moves=moves)
+    return profiles
 
 
 def via_velocities(joint_points, durations):

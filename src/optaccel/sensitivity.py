@@ -6,6 +6,9 @@
   by +-50 %.
 * :func:`move_sensitivity` -- single-axis moves of other distances,
   durations and velocity limits.
+* :func:`linearisation_error` -- the drives' linear model (averaged
+  inertia, load evaluated on the plan) against a nonlinear plant over
+  the range of :func:`move_sensitivity`.
 
 Each case records the peak torque of every profile and whether the
 optimal T curve has the lowest (:attr:`SensitivityCase.holds`).  The
@@ -19,16 +22,21 @@ import dataclasses
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from optaccel.experiments import (
+    FIG8_DURATION_S,
+    FIG8_END_POSE,
     FIG8_START_POSE,
     FIGURE_AXES,
     KINDS,
     SETTLE_S,
     TIE_PCT,
-    _axis_move,
+    _axis_profiles,
+    _simulate_jobs,
+    _single_axis_move,
     axis_limits,
     gate_move,
-    single_axis,
 )
 from optaccel.kinematics import inverse_kinematics
 from optaccel.parameters import AXES, assumed_parameters, load_parameters
@@ -40,12 +48,14 @@ __all__ = [
     "SensitivityStudy",
     "parameter_sensitivity",
     "move_sensitivity",
+    "LinearisationCheck",
+    "linearisation_error",
 ]
 
 
 @dataclass(frozen=True)
 class SensitivityCase:
-    """One variant of the model or the move, and whether the claim holds.
+    """One variant of the model or the move; does the claim hold?
 
     Attributes
     ----------
@@ -69,10 +79,7 @@ class SensitivityCase:
 
     @property
     def margin_pct(self):
-        """Lowest other peak minus the optimal T's [percentage points].
-
-        NaN if not comparable.
-        """
+        """Lowest other peak minus the optimal T's [points]; NaN if none."""
         optimal = self.peak_torque_pct.get("optimal_t", math.nan)
         others = [v for k, v in self.peak_torque_pct.items() if k != "optimal_t" and math.isfinite(v)]
         return min(others) - optimal if others and math.isfinite(optimal) else math.nan
@@ -81,7 +88,7 @@ class SensitivityCase:
     def holds(self):
         """True if the optimal T has the lowest peak, None if not comparable.
 
-        Ties within :data:`TIE_PCT` count as the lowest.
+        Ties within :data:`optaccel.experiments.TIE_PCT` count as lowest.
         """
         margin = self.margin_pct
         return None if math.isnan(margin) else bool(margin >= -TIE_PCT)
@@ -105,24 +112,18 @@ class SensitivityStudy:
 
     @property
     def skipped(self):
-        """The cases that could not be compared.
-
-        An invalid variant, or a profile that is infeasible.
-        """
+        """The cases not compared (invalid variant or infeasible profile)."""
         return tuple(c for c in self.cases if c.holds is None)
 
 
-def _figure_cases(label, params, settle_s, substeps, inertia_setting=1.0):
-    """Figs. 8 and 10-12 with the given parameters, as sensitivity cases."""
-    cases = []
-    options = dict(settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
-    fig8 = single_axis(params, **options).peak_torque_pct()
-    cases.append(SensitivityCase(label, "fig8", FIGURE_AXES["fig8"], fig8))
-    gate = gate_move(params, **options)
-    for figure in ("fig10", "fig11", "fig12"):
-        axis = FIGURE_AXES[figure]
-        cases.append(SensitivityCase(label, figure, axis, gate.peak_torque_pct(axis)))
-    return cases
+def _figure_jobs(params, settle_s, substeps, inertia_setting=1.0):
+    """Fig. 8's simulation job (for a batch) and the gate move's Figs. 10-12 peaks."""
+    axis = FIGURE_AXES["fig8"]
+    start, end_value, limits = _single_axis_move(params, axis, FIG8_START_POSE, FIG8_END_POSE)
+    job = (params, _axis_profiles(params, axis, start, end_value, FIG8_DURATION_S, limits), (axis,),
+           inertia_setting)
+    gate = gate_move(params, settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+    return job, {figure: gate.peak_torque_pct(FIGURE_AXES[figure]) for figure in ("fig10", "fig11", "fig12")}
 
 
 def _skipped_cases(label, note):
@@ -154,7 +155,7 @@ def parameter_sensitivity(paths=None, factors=(0.5, 1.5), *, settle_s=SETTLE_S, 
     factors : sequence of float
         Scale factors, each applied alone.
     settle_s, substeps : float, int
-        As for :func:`gate_move` (two points per period suffice for peaks).
+        As for :func:`optaccel.experiments.gate_move` (two points per period suffice for peaks).
     progress : callable, optional
         Called with no argument after each variant (a progress bar's update).
 
@@ -168,20 +169,32 @@ def parameter_sensitivity(paths=None, factors=(0.5, 1.5), *, settle_s=SETTLE_S, 
     if paths is None:
         paths = [p for p in assumed_parameters() if p not in ("geometry.lb", "geometry.ld")]
         paths.append(INERTIA_SETTING)
-    cases = []
+    variants = []                         # (label, Fig. 8 job or None, gate peaks or the reason)
     for path in paths:
         for factor in factors:
             label = f"{path} x {factor:g}"
             try:
                 if path == INERTIA_SETTING:
-                    cases.extend(_figure_cases(label, load_parameters(), settle_s, substeps, factor))
+                    job, gate = _figure_jobs(load_parameters(), settle_s, substeps, factor)
                 else:
                     scale = {p: factor for p in _LINKED_LENGTHS.get(path, (path,))}
-                    cases.extend(_figure_cases(label, load_parameters(scale=scale), settle_s, substeps))
+                    job, gate = _figure_jobs(load_parameters(scale=scale), settle_s, substeps)
+                variants.append((label, job, gate))
             except (ValueError, InfeasibleError) as error:
-                cases.extend(_skipped_cases(label, str(error)))
+                variants.append((label, None, str(error)))
             if progress is not None:
                 progress()
+    # every variant's Fig. 8 in one batch
+    jobs = [job for _, job, _ in variants if job is not None]
+    fig8 = iter(_simulate_jobs(jobs, settle_s=settle_s, substeps=substeps, histories=False))
+    cases = []
+    for label, job, gate in variants:
+        if job is None:
+            cases.extend(_skipped_cases(label, gate))
+            continue
+        axis = FIGURE_AXES["fig8"]
+        cases.append(SensitivityCase(label, "fig8", axis, {kind: peaks[axis] for kind, peaks in next(fig8).items()}))
+        cases.extend(SensitivityCase(label, figure, FIGURE_AXES[figure], gate[figure]) for figure in gate)
     return SensitivityStudy(tuple(cases))
 
 
@@ -202,9 +215,9 @@ def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
     duration_ratios : sequence of float
         ``tf`` over the move's shortest feasible time (:func:`optaccel.planner.min_time`).
     vmax_fractions : sequence of float
-        Velocity limit as a fraction of :func:`axis_limits`' ``vmax``.
+        Velocity limit as a fraction of :func:`optaccel.experiments.axis_limits`' ``vmax``.
     settle_s, substeps : float, int
-        As for :func:`single_axis`.
+        As for :func:`optaccel.experiments.single_axis`.
 
     Returns
     -------
@@ -217,7 +230,7 @@ def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
     params = load_parameters() if params is None else params
     start = inverse_kinematics(params, FIG8_START_POSE)
     base_limits = axis_limits(params)
-    cases = []
+    labels, jobs = [], []
     for axis in axes:
         k = AXES.index(axis)
         stroke = params.axis(axis)
@@ -230,12 +243,162 @@ def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
                 limits = dataclasses.replace(base_limits[k], vmax=base_limits[k].vmax * vmax_fraction)
                 shortest = min_time(begin, end, vmax=limits.vmax, amax=limits.amax)
                 for ratio in duration_ratios:
-                    label = (f"{axis}: distance {fraction:g} x stroke, tf {ratio:g} x shortest, "
-                             f"vmax {vmax_fraction:g} x rated")
-                    result = _axis_move(params, axis, q0, end, ratio * shortest, limits,
-                                        settle_s=settle_s, substeps=substeps, skip_infeasible=True)
-                    peaks = {kind: math.nan for kind in KINDS} | result.peak_torque_pct()
-                    missing = [kind for kind in KINDS if kind not in result.moves]
-                    note = f"infeasible in tf: {', '.join(missing)}" if missing else ""
-                    cases.append(SensitivityCase(label, "fig8", axis, peaks, note))
+                    labels.append((f"{axis}: distance {fraction:g} x stroke, tf {ratio:g} x shortest, "
+                                   f"vmax {vmax_fraction:g} x rated", axis))
+                    jobs.append((params, _axis_profiles(params, axis, q0, end, ratio * shortest, limits,
+                                                        skip_infeasible=True), (axis,), 1.0))
+    # all moves in few batches (a move without any feasible profile has nothing to simulate)
+    simulated = iter(_simulate_jobs([job for job in jobs if job[1]], settle_s=settle_s, substeps=substeps,
+                                    histories=False))
+    cases = []
+    for (label, axis), job in zip(labels, jobs, strict=True):
+        peaks = next(simulated) if job[1] else {}
+        missing = [kind for kind in KINDS if kind not in peaks]
+        note = f"infeasible in tf: {', '.join(missing)}" if missing else ""
+        cases.append(SensitivityCase(label, "fig8", axis,
+                                     {kind: math.nan for kind in KINDS} | {k: v[axis] for k, v in peaks.items()},
+                                     note))
     return SensitivityStudy(tuple(cases))
+
+
+@dataclass(frozen=True)
+class LinearisationCheck:
+    """The drives' linear model beside a nonlinear plant on one move.
+
+    Attributes
+    ----------
+    label : str
+        The move, as in :func:`move_sensitivity`.
+    axis : str
+        The axis moved.
+    kind : str
+        The profile.
+    max_difference_pct : float
+        Largest ``|torque %|`` difference over the simulation [% of rated].
+    peak_difference_pct : float
+        Difference of the two peaks ``|torque %|`` [percentage points].
+    """
+
+    label: str
+    axis: str
+    kind: str
+    max_difference_pct: float
+    peak_difference_pct: float
+
+
+def linearisation_error(params=None, *, axes=("horizontal", "waist", "vertical"),
+                        moves=((0.05, 1.05), (0.6, 1.05), (0.6, 4.0)), kinds=("traditional_t",),
+                        settle_s=SETTLE_S, substeps=2):
+    """The linear drive model against a nonlinear plant (``nlsys``).
+
+    The nonlinear plant has the inertia and the holding (gravity) torque
+    of the *actual* joint position (the other joints held at Fig. 8's
+    start), viscous friction and a Coulomb friction smoothed over 1 rad/s
+    of motor speed; the linear model (:func:`optaccel.servo.simulate_batch`)
+    gets the same load evaluated along the plan and the acceleration-
+    weighted inertia -- the linearisation of :mod:`optaccel.servo`, on
+    moves of the range of :func:`move_sensitivity`.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    axes : sequence of str
+        Axes moved, each alone, centred on its stroke.
+    moves : sequence of (float, float)
+        ``(distance as a fraction of the stroke, tf over the shortest
+        time)`` pairs.
+    kinds : sequence of str
+        Profiles (of :data:`optaccel.experiments.KINDS`); the traditional
+        T curve's acceleration jumps are the hardest case.
+    settle_s, substeps : float, int
+        As for :func:`move_sensitivity`; the nonlinear integration's
+        largest step is one simulation step.
+
+    Returns
+    -------
+    tuple of LinearisationCheck
+        One per axis, move and kind (kinds infeasible in ``tf`` left out).
+    """
+    import control as ct
+
+    from optaccel.dynamics import gravity_torque, reflected_inertia, transmission_ratios
+    from optaccel.experiments import _sample_then_rest, plan_profile
+    from optaccel.servo import drive_tunings, plant_inertia, reference_commands, simulate_batch
+
+    params = load_parameters() if params is None else params
+    start = inverse_kinematics(params, FIG8_START_POSE)
+    period = params.controller_period_s
+    step = period / substeps
+    tunings, ratios, limits = drive_tunings(params), transmission_ratios(params), axis_limits(params)
+    checks = []
+    for axis in axes:
+        k = AXES.index(axis)
+        tuning, ratio, friction_data = tunings[k], ratios[k], params.axis(axis).friction
+        stroke = params.axis(axis)
+        middle, span = 0.5 * (stroke.stroke_min + stroke.stroke_max), stroke.stroke_max - stroke.stroke_min
+        table = np.linspace(stroke.stroke_min, stroke.stroke_max, 4001)
+        poses = np.tile(start, (table.size, 1))
+        poses[:, k] = table
+        inertia_table = reflected_inertia(params, poses)[:, k]
+        holding_table = gravity_torque(params, poses)[:, k]
+
+        def inertia(q, inertia_table=inertia_table, table=table):
+            return np.interp(q, table, inertia_table)
+
+        def holding(q, holding_table=holding_table, table=table):
+            return np.interp(q, table, holding_table)
+
+        def friction(speed, friction_data=friction_data):
+            return friction_data.viscous_nm_s_per_rad * speed + friction_data.coulomb_nm * np.tanh(speed)
+
+        for fraction, duration_ratio in moves:
+            begin, end = middle - 0.5 * fraction * span, middle + 0.5 * fraction * span
+            tf = duration_ratio * min_time(begin, end, vmax=limits[k].vmax, amax=limits[k].amax)
+            periods = math.ceil((tf + settle_s) / period - 1e-9)
+            t = np.arange(periods * substeps + 1) * step
+            label = f"{axis}: distance {fraction:g} x stroke, tf {duration_ratio:g} x shortest"
+            for kind in kinds:
+                try:
+                    profile = plan_profile(kind, begin, end, tf, limits[k])
+                except InfeasibleError:
+                    continue
+                position, velocity, acceleration = _sample_then_rest(profile, t)
+                load = ((inertia(position) - tuning.rotor_inertia_kgm2) * acceleration * ratio
+                        + holding(position) + friction(velocity * ratio))
+                linear = simulate_batch([tuning], (position * ratio)[None, :, None],
+                                        (acceleration * ratio)[None, :, None], load[None, :, None],
+                                        period_s=period, substeps=substeps,
+                                        plant_inertia_kgm2=[[plant_inertia(inertia(position), acceleration)]])
+                nonlinear = _nonlinear_torque_pct(tuning, ratio, inertia, holding, friction,
+                                                  reference_commands(position[::substeps] * ratio, period),
+                                                  t, position[0], period, ct)
+                linear_pct = linear.torque_pct[0, :, 0]
+                checks.append(LinearisationCheck(
+                    label, axis, kind, float(np.max(np.abs(linear_pct - nonlinear))),
+                    float(abs(np.max(np.abs(linear_pct)) - np.max(np.abs(nonlinear))))))
+    return tuple(checks)
+
+
+def _nonlinear_torque_pct(tuning, ratio, inertia, holding, friction, command, t, q0, period, ct):
+    """Torque % of the cascade around a plant with the actual state's inertia and gravity."""
+    def update(time, x, u, _params):
+        command_speed, following_error, integral, torque, speed, motor_position = x
+        acceleration_command = command[min(int(time / period * (1 + 1e-12)), command.size - 1)]
+        speed_error = (tuning.position_gain_per_s * following_error
+                       + tuning.velocity_feedforward * command_speed - speed)
+        reference = (tuning.velocity_gain_nm_s * (speed_error + integral / tuning.velocity_integral_time_s)
+                     + tuning.torque_feedforward * tuning.inertia_kgm2 * acceleration_command)
+        q = motor_position / ratio
+        return [acceleration_command, command_speed - speed, speed_error,
+                tuning.current_bandwidth_rad_s * (reference - torque),
+                (torque - holding(q) - friction(speed)) / inertia(q), speed]
+
+    plant = ct.nlsys(update, lambda time, x, u, _params: x[3], inputs=0, outputs=1, states=6,
+                     name=f"nonlinear_{tuning.name}")
+    hold = holding(q0)
+    initial = [0.0, 0.0, hold * tuning.velocity_integral_time_s / tuning.velocity_gain_nm_s, hold, 0.0,
+               q0 * ratio]
+    response = ct.input_output_response(plant, t, 0.0, initial, solve_ivp_kwargs=dict(
+        max_step=t[1] - t[0], rtol=1e-7, atol=1e-9))
+    return np.ravel(response.outputs) / tuning.rated_torque_nm * 100.0
