@@ -55,7 +55,7 @@ def test_cascade_matrices_are_python_controls(params):
             tunings.append(varied)
             inertias.append(tuning.inertia_kgm2 * rng.uniform(0.3, 3))
     a, b = _cascade_matrices(tunings, np.array(inertias))
-    for k, (tuning, inertia) in enumerate(zip(tunings, inertias)):
+    for k, (tuning, inertia) in enumerate(zip(tunings, inertias, strict=True)):
         system = closed_loop(tuning, inertia)
         scale = np.max(np.abs(system.A))
         np.testing.assert_allclose(a[k], system.A, atol=1e-12 * scale, rtol=0, err_msg=str(tuning))
@@ -118,7 +118,7 @@ def check_agreement(planned_jobs, labels, substeps):
     peaks_only = batch(planned_jobs, substeps, histories=False)
     np.testing.assert_array_equal(peaks_only.peak_torque_pct, response.peak_torque_pct)
     row, compared = 0, 0
-    for planned, label in zip(planned_jobs, labels):
+    for planned, label in zip(planned_jobs, labels, strict=True):
         reference, width = per_move(planned, substeps)
         for k, kind in enumerate(planned["kinds"]):
             for axis in range(width):
@@ -156,7 +156,7 @@ def test_batch_agrees_with_the_per_move_path_on_the_figures_moves(params):
     gate = experiments.gate_move(params)
     jobs = [(params, {kind: move.joint_profiles for kind, move in result.moves.items()}, axes, 1.0)
             for result, axes in ((fig8, (fig8.axis,)), (gate, AXES))]
-    for job, label in zip(jobs, ("fig8", "gate move")):
+    for job, label in zip(jobs, ("fig8", "gate move"), strict=True):
         planned = experiments._planned_job(*job, settle_s=experiments.SETTLE_S, substeps=substeps)
         check_agreement([planned], [label], substeps=substeps)
 
