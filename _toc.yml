@@ -25,6 +25,7 @@ parts:
       - file: notebooks/33_gate_move
       - file: notebooks/34_sensitivity
       - file: notebooks/35_axis_group
+      - file: notebooks/36_protocol
   - caption: "Part IV: beyond the paper"
     numbered: true
     chapters:

@@ -11,7 +11,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from optaccel import experiments, paper, report
+from optaccel import experiments, paper, protocol, report
 from optaccel.experiments import TIE_PCT
 
 PEAKS = {"traditional_t": 110.5, "s_curve": 80.3, "optimal_t": 16.0}
@@ -75,31 +75,50 @@ def test_single_axis_status(optimal, status):
     assert claim.status == status, optimal
 
 
-@pytest.mark.parametrize("optimal_peaks, status", [
-    ((13.8, 16.2, 51.5), "reproduced (simulation)"),
-    ((13.8, 16.2, 200.0), "partly"),
-    ((100.0, 120.0, 200.0), "not reproduced"),
+@pytest.mark.parametrize("optimal_peaks, curve_peaks, status", [
+    ((13.8, 16.2, 51.5), None, "reproduced (simulation)"),
+    ((13.8, 16.2, 51.5), (10.6, 19.0, 47.8), "reproduced (simulation)"),
+    ((13.8, 16.2, 51.5), (10.6, 200.0, 47.8), "partly"),
+    ((13.8, 16.2, 200.0), None, "partly"),
+    ((100.0, 120.0, 200.0), None, "not reproduced"),
 ])
-def test_axis_group_status(optimal_peaks, status):
-    """Check claim 6: reproduced on every axis, partly on some, not on none."""
-    group = {axis: {**PEAKS, "optimal_t": value}
-             for axis, value in zip(("waist", "horizontal", "vertical"), optimal_peaks, strict=True)}
-    claim = report.axis_group_claim(group, 0.01)
-    assert claim.status == status, optimal_peaks
+def test_axis_group_status(optimal_peaks, curve_peaks, status):
+    """Check claim 6: reproduced on every axis under every reading, partly on some, not on none."""
+    def group(values):
+        return {axis: {**PEAKS, "optimal_t": value}
+                for axis, value in zip(("waist", "horizontal", "vertical"), values, strict=True)}
+
+    claim = report.axis_group_claim(group(optimal_peaks), 0.01,
+                                    None if curve_peaks is None else group(curve_peaks))
+    assert claim.status == status, (optimal_peaks, curve_peaks)
     assert claim.result.endswith("Via points met to 0.010 mm.")
+    assert ("curve reading:" in claim.result) == (curve_peaks is not None), claim.result
 
 
-@pytest.mark.parametrize("cases, failures, status", [
-    (72, 0, "reproduced (simulation)"),
-    (72, 2, "partly"),
-    (72, 72, "not reproduced"),
-    (0, 0, "not reproduced"),
+def _study(margins, at_amax):
+    """A protocol study whose cases have the given margins (optimal T at 10 %)."""
+    cases = tuple(protocol.ProtocolCase(
+        axis="waist", distance_fraction=0.25, duration_ratio=1.0 + i, accel_ratio=2.0, tf=1.0,
+        optimal_acceleration=1.0, peak_torque_pct={"traditional_t": 10.0 + m, "s_curve": 10.0 + m,
+                                                   "optimal_t": 10.0},
+        monitor_peak_torque_pct={"traditional_t": 10.0, "s_curve": 10.0, "optimal_t": 10.0}, at_amax=amax)
+        for i, (m, amax) in enumerate(zip(margins, at_amax, strict=True)))
+    return protocol.ProtocolStudy(cases=cases, s_curve_min_accel_ratio={})
+
+
+@pytest.mark.parametrize("margins, at_amax, status", [
+    ((5.0, 1.0, 3.0), (True, False, True), "reproduced (simulation)"),
+    ((5.0, -1.0, 3.0), (True, False, True), "partly"),
+    ((-5.0, -1.0), (True, False), "not reproduced"),
 ])
-def test_conclusion_status(cases, failures, status):
-    """Check claim 7: the share of the other moves where the optimal T has the lowest peak."""
-    claim = report.conclusion_claim(cases, failures)
-    assert claim.status == status, (cases, failures)
-    assert f"Holds in {cases - failures} of {cases}" in claim.result
+def test_conclusion_status(margins, at_amax, status):
+    """Check claim 7: the share of the protocol study's cases where the optimal T has the lowest peak."""
+    study = _study(margins, at_amax)
+    claim = report.conclusion_claim(study)
+    assert claim.status == status, margins
+    held = sum(m >= 0 for m, a in zip(margins, at_amax, strict=True) if a)
+    assert f"Holds in {held} of {sum(at_amax)} single-axis moves" in claim.result, claim.result
+    assert f"in {sum(m >= 0 for m in margins)} of {len(margins)} cases" in claim.result, claim.result
 
 
 @pytest.fixture(scope="module")
@@ -117,7 +136,10 @@ def test_report_today(claims):
         assert claim.row == (claim.claim, claim.evidence, claim.result, claim.status, claim.note)
         assert len(claim.row) == len(report.HEADER)
     assert "(0 below)" in claims[0].result and "velocity terms reach 5.6 %" in claims[3].result
-    assert "Holds in 70 of 72" in claims[6].result
+    study = protocol.protocol_study()
+    assert claims[6].status == ("reproduced (simulation)" if not study.failures else "partly")
+    paper_cases = [c for c in study.compared if c.at_amax]
+    assert f"Holds in {sum(bool(c.holds) for c in paper_cases)} of {len(paper_cases)}" in claims[6].result
 
 
 def test_report_numbers_come_from_the_studies(claims, params):

@@ -53,7 +53,7 @@ from optaccel.experiments import (
     SETTLE_S,
     SUBSTEPS,
     TIE_PCT,
-    _simulate,
+    _simulate_jobs,
     axis_limits,
     segment_durations,
     via_velocities,
@@ -90,13 +90,13 @@ __all__ = [
 PROTOCOL_AXES = ("waist", "vertical", "horizontal")
 
 #: Move distances as fractions of each axis's stroke, centred on the stroke.
-DISTANCE_FRACTIONS = (0.05, 0.25, 0.6, 0.9)
+DISTANCE_FRACTIONS = (0.05, 0.25, 0.6)
 
 #: ``tf`` over the move's shortest feasible time; denser near 1, where the claim is at risk.
 DURATION_RATIOS = (1.02, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.5, 1.75, 2.0, 3.0, 4.0)
 
 #: Comparator acceleration limits per move, log-spaced from the smallest that makes tf to amax.
-ACCEL_STEPS = 6
+ACCEL_STEPS = 9
 
 #: Time constant of the drive's torque display, an assumption (a common monitor filter) [s].
 MONITOR_FILTER_S = 0.010
@@ -107,7 +107,7 @@ MONITOR_POLL_S = 0.050
 #: Poll phases averaged by :func:`monitor_peak`.
 _PHASES = 10
 
-#: Simulation points per controller period of the study (two suffice for peaks).
+#: Simulation points per controller period of the study, as in the sensitivity studies (0.5 ms).
 _STUDY_SUBSTEPS = 2
 
 
@@ -219,6 +219,24 @@ class ProtocolStudy:
         """The cases where at least one comparator exists."""
         return tuple(c for c in self.cases if c.holds is not None)
 
+    @property
+    def timing_resolution_pct(self):
+        """Largest peak difference of two profiles that differ by microseconds [points].
+
+        At an acceleration ratio of 1 the traditional T is the optimal T
+        up to a cruise of microseconds; their simulated peaks still differ,
+        because where an acceleration jump falls within a controller period
+        changes the drive's response.  Margins smaller than this are within
+        the simulation's resolution.
+        """
+        return max((abs(c.peak_torque_pct["traditional_t"] - c.peak_torque_pct["optimal_t"])
+                    for c in self.cases if c.accel_ratio == 1.0), default=0.0)
+
+    @property
+    def clear_failures(self):
+        """The failures whose margin exceeds :attr:`timing_resolution_pct`."""
+        return tuple(c for c in self.failures if c.margin_pct < -self.timing_resolution_pct)
+
     def duration_threshold(self, axis=None, *, at_amax=False):
         """Largest duration ratio of the grid at which the claim fails.
 
@@ -273,7 +291,8 @@ def _s_curve_min_ratio(theta0, thetaf, tf, vmax, amax, optimal):
 
 def _accel_ratios(s_min, top):
     """The comparator limits of one move, as ratios to the optimal ``|a|``."""
-    low = min(max(1.0, s_min), top)
+    # from where both comparators make tf; where the S curve cannot even at amax, from 1 (the traditional T alone)
+    low = max(1.0, s_min) if s_min <= top else 1.0
     grid = low * (top / low) ** (np.arange(ACCEL_STEPS) / (ACCEL_STEPS - 1))
     return tuple(sorted({1.0, *(float(r) for r in grid)}))
 
@@ -294,15 +313,29 @@ def _profiles(kind, start, end, tf, limits, column, accel):
     return tuple(profiles)
 
 
+#: Moves of the study simulated together with their histories (bounds the memory to a few hundred MB).
+_CHUNK_GROUPS = 8
+
+
+def _simulate_groups(params, axis_by_group, labelled_by_group, *, substeps, inertia_setting=1.0):
+    """Peak and monitor peak of each group's axis for each label, in batches."""
+    out = []
+    for first in range(0, len(labelled_by_group), _CHUNK_GROUPS):
+        chunk = range(first, min(first + _CHUNK_GROUPS, len(labelled_by_group)))
+        jobs = [(params, labelled_by_group[g], (axis_by_group[g],), inertia_setting) for g in chunk]
+        for g, moves in zip(chunk, _simulate_jobs(jobs, settle_s=SETTLE_S, substeps=substeps), strict=True):
+            peaks = {}
+            for label, move in moves.items():
+                response = move.responses[axis_by_group[g]]
+                peaks[label] = (response.peak_torque_pct, monitor_peak(response.time_s, response.torque_pct))
+            out.append(peaks)
+    return out
+
+
 def _simulate_profiles(params, axis, profiles_by_label, *, substeps, inertia_setting=1.0):
     """Peak and monitor peak of ``axis``'s torque for each label's joint profiles."""
-    moves = _simulate(params, profiles_by_label, (axis,), settle_s=SETTLE_S, substeps=substeps,
-                      inertia_setting=inertia_setting)
-    out = {}
-    for label, move in moves.items():
-        response = move.responses[axis]
-        out[label] = (response.peak_torque_pct, monitor_peak(response.time_s, response.torque_pct))
-    return out
+    return _simulate_groups(params, [axis], [profiles_by_label], substeps=substeps,
+                            inertia_setting=inertia_setting)[0]
 
 
 def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTANCE_FRACTIONS,
@@ -338,7 +371,7 @@ def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTAN
                              for v in values):
             raise ValueError(f"{name} must be non-empty values in ({low:g}, {high:g}], got {values!r}")
     limits = axis_limits(params)
-    cases, s_min = [], {}
+    cases, s_min, groups = [], {}, []
     for axis in axes:
         column = AXES.index(axis)
         lim = limits[column]
@@ -363,16 +396,17 @@ def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTAN
                             labelled[(kind, r)] = _profiles(kind, start, end, tf, limits, column, accel)
                         except InfeasibleError:
                             pass
-                peaks = _simulate_profiles(params, axis, labelled, substeps=substeps)
-                for r in accels:
-                    peak = {k: peaks.get((k, r), (math.nan, math.nan))[0] for k in ("traditional_t", "s_curve")}
-                    shown = {k: peaks.get((k, r), (math.nan, math.nan))[1] for k in ("traditional_t", "s_curve")}
-                    peak["optimal_t"], shown["optimal_t"] = peaks["optimal_t"]
-                    cases.append(ProtocolCase(
-                        axis=axis, distance_fraction=float(fraction), duration_ratio=float(ratio),
-                        accel_ratio=float(r), tf=float(tf), optimal_acceleration=float(optimal),
-                        peak_torque_pct={k: peak[k] for k in KINDS},
-                        monitor_peak_torque_pct={k: shown[k] for k in KINDS}, at_amax=r == accels[-1]))
+                groups.append((axis, float(fraction), float(ratio), float(tf), float(optimal), accels, labelled))
+    peaks_by_group = _simulate_groups(params, [g[0] for g in groups], [g[-1] for g in groups], substeps=substeps)
+    for (axis, fraction, ratio, tf, optimal, accels, _), peaks in zip(groups, peaks_by_group, strict=True):
+        for r in accels:
+            peak = {k: peaks.get((k, r), (math.nan, math.nan))[0] for k in ("traditional_t", "s_curve")}
+            shown = {k: peaks.get((k, r), (math.nan, math.nan))[1] for k in ("traditional_t", "s_curve")}
+            peak["optimal_t"], shown["optimal_t"] = peaks["optimal_t"]
+            cases.append(ProtocolCase(
+                axis=axis, distance_fraction=fraction, duration_ratio=ratio, accel_ratio=float(r), tf=tf,
+                optimal_acceleration=optimal, peak_torque_pct={k: peak[k] for k in KINDS},
+                monitor_peak_torque_pct={k: shown[k] for k in KINDS}, at_amax=r == accels[-1]))
     return ProtocolStudy(cases=tuple(cases), s_curve_min_accel_ratio=s_min)
 
 
@@ -475,7 +509,8 @@ def explain_failures(study, params=None, *, limit=None, substeps=_STUDY_SUBSTEPS
     params = load_parameters() if params is None else params
     limits = axis_limits(params)
     failures = study.failures if limit is None else study.failures[:limit]
-    out = []
+    setting = [t.inertia_kgm2 for t in drive_tunings(params)]
+    labelled, ratios = [], []
     for case in failures:
         column = AXES.index(case.axis)
         start, end_value = _stroke_move(params, case.axis, case.distance_fraction)
@@ -483,44 +518,56 @@ def explain_failures(study, params=None, *, limit=None, substeps=_STUDY_SUBSTEPS
         end[column] = end_value
         accel = case.optimal_acceleration * case.accel_ratio * (1.0 + 1e-9 if case.accel_ratio == 1.0 else 1.0)
         accel = min(accel, limits[column].amax)
-        labelled = {"optimal_t": _profiles("optimal_t", start, end, case.tf, limits, column, accel)}
+        profiles = {"optimal_t": _profiles("optimal_t", start, end, case.tf, limits, column, accel)}
         for kind in ("traditional_t", "s_curve"):
             if math.isfinite(case.peak_torque_pct[kind]):
-                labelled[kind] = _profiles(kind, start, end, case.tf, limits, column, accel)
+                profiles[kind] = _profiles(kind, start, end, case.tf, limits, column, accel)
+        labelled.append(profiles)
         # the move's plant inertia (acceleration-weighted, as in the simulation) over the drive's setting
         time = np.linspace(0.0, case.tf, 801)
-        q = np.stack([p.sample(time)[0] for p in labelled["optimal_t"]], axis=-1)
-        qdd = np.stack([p.sample(time)[2] for p in labelled["optimal_t"]], axis=-1)
-        setting = drive_tunings(params)[column].inertia_kgm2
+        q = np.stack([p.sample(time)[0] for p in profiles["optimal_t"]], axis=-1)
+        qdd = np.stack([p.sample(time)[2] for p in profiles["optimal_t"]], axis=-1)
         pose = float(plant_inertia(reflected_inertia(params, q)[:, [column]], qdd[:, [column]])[0])
-        margins = {"as simulated": case.margin_pct}
-        variants = (("inertia setting at the pose", params, pose / setting),
-                    ("no torque feed-forward", _without_torque_feedforward(params, case.axis), 1.0))
-        for name, variant, setting_factor in variants:
-            peaks = _simulate_profiles(variant, case.axis, labelled, substeps=substeps,
-                                       inertia_setting=setting_factor)
-            margins[name] = _margin({k: v[0] for k, v in peaks.items()})
-        margins["velocity-loop share"] = _margin(_feedback_peaks(params, case.axis, labelled, substeps))
-        out.append(FailureCause(case=case, margin_pct=margins, inertia_ratio=pose / setting))
+        ratios.append(pose / setting[column])
+    without = {axis: _without_torque_feedforward(params, axis) for axis in {c.axis for c in failures}}
+    options = dict(settle_s=SETTLE_S, substeps=substeps, histories=False)
+    at_pose = _simulate_jobs([(params, labelled[i], (c.axis,), ratios[i]) for i, c in enumerate(failures)],
+                             **options)
+    no_feedforward = _simulate_jobs([(without[c.axis], labelled[i], (c.axis,), 1.0)
+                                     for i, c in enumerate(failures)], **options)
+    feedback = _feedback_peaks(params, [c.axis for c in failures], labelled, substeps)
+    out = []
+    for i, case in enumerate(failures):
+        margins = {"as simulated": case.margin_pct,
+                   "inertia setting at the pose": _margin({k: v[case.axis] for k, v in at_pose[i].items()}),
+                   "no torque feed-forward": _margin({k: v[case.axis] for k, v in no_feedforward[i].items()}),
+                   "velocity-loop share": _margin(feedback[i])}
+        out.append(FailureCause(case=case, margin_pct=margins, inertia_ratio=ratios[i]))
     return tuple(out)
 
 
-def _feedback_peaks(params, axis, labelled, substeps):
-    """Peak of the torque minus its feed-forward part (through the current loop), by label."""
-    moves = _simulate(params, labelled, (axis,), settle_s=SETTLE_S, substeps=substeps)
-    tuning = drive_tunings(params)[AXES.index(axis)]
-    ratio = params.axis(axis).transmission.ratio
-    out = {}
-    for label, move in moves.items():
-        response = move.responses[axis]
-        step = float(response.time_s[1] - response.time_s[0])
-        acceleration = np.array([p.sample(np.minimum(response.time_s, p.duration))[2]
-                                 for p in move.joint_profiles])[AXES.index(axis)]
-        acceleration = np.where(response.time_s > move.joint_profiles[0].duration, 0.0, acceleration) * ratio
-        feedforward = tuning.torque_feedforward * tuning.inertia_kgm2 * acceleration
-        decay = math.exp(-step * tuning.current_bandwidth_rad_s)
-        lagged = lfilter([0.0, 1.0 - decay], [1.0, -decay], feedforward)  # the current loop's lag
-        out[label] = float(np.max(np.abs(response.motor_torque_nm - lagged))) / tuning.rated_torque_nm * 100.0
+def _feedback_peaks(params, axes, labelled, substeps):
+    """Peak of the torque minus its feed-forward part (through the current loop), by label, per move."""
+    tunings = drive_tunings(params)
+    out = []
+    for first in range(0, len(labelled), _CHUNK_GROUPS):
+        chunk = range(first, min(first + _CHUNK_GROUPS, len(labelled)))
+        jobs = [(params, labelled[g], (axes[g],), 1.0) for g in chunk]
+        for g, moves in zip(chunk, _simulate_jobs(jobs, settle_s=SETTLE_S, substeps=substeps), strict=True):
+            column = AXES.index(axes[g])
+            tuning, ratio = tunings[column], params.axes[column].transmission.ratio
+            peaks = {}
+            for label, move in moves.items():
+                response = move.responses[axes[g]]
+                step = float(response.time_s[1] - response.time_s[0])
+                profile = move.joint_profiles[column]
+                acceleration = profile.sample(np.minimum(response.time_s, profile.duration))[2]
+                acceleration = np.where(response.time_s > profile.duration, 0.0, acceleration) * ratio
+                feedforward = tuning.torque_feedforward * tuning.inertia_kgm2 * acceleration
+                decay = math.exp(-step * tuning.current_bandwidth_rad_s)
+                lagged = lfilter([0.0, 1.0 - decay], [1.0, -decay], feedforward)  # the current loop's lag
+                peaks[label] = float(np.max(np.abs(response.motor_torque_nm - lagged))) / tuning.rated_torque_nm * 100
+            out.append(peaks)
     return out
 
 
@@ -758,7 +805,12 @@ def summary(study, causes=()):
     gaps = [c.margin_pct for c in paper]
     growing = sum(all(b.margin_pct >= a.margin_pct - 1e-6 for a, b in zip(cases, cases[1:], strict=False))
                   for cases in groups.values())
+    resolution = study.timing_resolution_pct
+    clear = study.clear_failures
     lines = [
+        f"Profiles that differ by microseconds differ by up to {resolution:.2f} points of simulated peak torque "
+        f"(where a jump falls within a 1 ms controller period); {len(clear)} of the {len(study.failures)} "
+        f"failing cases fail by more than that, {sum(c.at_amax for c in clear)} of them at the paper's protocol.",
         f"At the paper's protocol (comparators at amax) the optimal T has the lowest peak in "
         f"{sum(bool(c.holds) for c in paper)} of {len(paper)} moves, by {min(gaps):.1f} to {max(gaps):.1f} points "
         f"of rated torque.",

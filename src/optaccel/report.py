@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from optaccel import experiments, paper, sensitivity
+from optaccel import experiments, paper, protocol, sensitivity
 from optaccel.derivation.errata import errata
 from optaccel.dynamics import joint_forces, transmission_ratios
 from optaccel.optimality import lp_min_peak_acceleration
@@ -116,15 +116,17 @@ def claims(params=None):
     worst = int(np.argmax(share))
     single = experiments.single_axis(params)
     group = {axis: gate.peak_torque_pct(axis) for axis in ("waist", "horizontal", "vertical")}
-    moves = sensitivity.move_sensitivity(params)
+    curve = experiments.gate_move(params, reading="curve")
+    curve_group = {axis: curve.peak_torque_pct(axis) for axis in ("waist", "horizontal", "vertical")}
+    study = protocol.protocol_study(params)
     return (
         least,
         printed_procedure_claim(paper.compare_with_corrected(), least.status != "not reproduced"),
         arm_geometry_claim(verdicts["2"], verdicts["3"]),
         dynamics_claim(verdicts["4"], float(share[worst]), AXES[worst]),
         single_axis_claim(single.peak_torque_pct()),
-        axis_group_claim(group, gate.max_via_point_error_mm),
-        conclusion_claim(len(moves.cases), len(moves.failures)),
+        axis_group_claim(group, gate.max_via_point_error_mm, curve_group),
+        conclusion_claim(study),
     )
 
 
@@ -264,56 +266,75 @@ def single_axis_claim(peaks):
         "Same ordering, by simulation on an assumed model, not by measurement.")
 
 
-def axis_group_claim(group, via_error_mm):
+def axis_group_claim(group, via_error_mm, curve_group=None):
     """Claim 6 (Figs. 9-12): the torque peaks of the gate move.
 
     Parameters
     ----------
     group : dict of str to dict of str to float
-        By axis, the peak torque [% of rated] by kind.
+        By axis, the peak torque [% of rated] by kind, under the segment
+        reading of the continuous-curve command (the book's Figs. 9-12).
     via_error_mm : float
         Largest distance of the simulated path from a via point [mm].
+    curve_group : dict of str to dict of str to float, optional
+        The same under the curve reading (one spline through the points).
 
     Returns
     -------
     Claim
         ``"reproduced (simulation)"`` when the optimal T has the lowest
-        peak on every axis, ``"partly"`` when on some.
+        peak on every axis under every reading given, ``"partly"`` when on
+        some.
     """
-    holds = [_lowest(peaks) for peaks in group.values()]
+    readings = {"segments": group} | ({} if curve_group is None else {"curve": curve_group})
+    holds = [_lowest(peaks) for peaks in readings.values() for peaks in peaks.values()]
+    result = " ".join(
+        f"{name} reading: " + "; ".join(f"{axis} " + " / ".join(f"{v:.1f}" for v in p.values()) + " %"
+                                        for axis, p in peaks.items()) + "."
+        for name, peaks in readings.items())
     return Claim(
         "Axis group (Figs. 9-12): lowest torque peaks on the waist, horizontal and vertical axes.",
         "Measured P0-01 torque curves of the 8 s gate move; no numbers.",
-        "; ".join(f"{axis}: " + ", ".join(f"{k} {v:.1f} %" for k, v in p.items()) for axis, p in group.items())
-        + f". Via points met to {via_error_mm:.3f} mm.",
+        result + f" (traditional T / S curve / optimal T.) Via points met to {via_error_mm:.3f} mm.",
         _share_status(sum(holds), len(holds)),
-        "Same ordering, simulated; the continuous-curve command is read as segment-wise joint planning.")
+        "Same ordering, simulated, under both readings of the continuous-curve command: rest-to-rest "
+        "segments in joint space (the book's figures; the tool stops at the via points) and one spline "
+        "through the points (the tool passes them); see the chapter on the axis group.")
 
 
-def conclusion_claim(cases, failures):
+def conclusion_claim(study):
     """Claim 7 (conclusion): the optimal T makes the best use of the drives.
 
     Parameters
     ----------
-    cases : int
-        Moves of :func:`optaccel.sensitivity.move_sensitivity`.
-    failures : int
-        Those where another profile has the lower peak.
+    study : optaccel.protocol.ProtocolStudy
+        The protocol study: every moving axis, distances, durations and
+        the comparators' acceleration limit.
 
     Returns
     -------
     Claim
-        ``"reproduced (simulation)"`` when it holds in every move,
+        ``"reproduced (simulation)"`` when it holds in every case,
         ``"partly"`` when in some.
     """
+    compared = study.compared
+    paper_cases = [c for c in compared if c.at_amax]
+    held_paper = sum(bool(c.holds) for c in paper_cases)
+    thresholds = "; ".join(f"{axis} up to {study.duration_threshold(axis, at_amax=True):g} x"
+                           for axis in protocol.PROTOCOL_AXES if study.duration_threshold(axis, at_amax=True))
     return Claim(
         "The optimal T curve makes the best use of the drives (conclusion).",
         "The two experiments above.",
-        f"Holds in {cases - failures} of {cases} other single-axis moves; for the model variants "
-        "(each assumed parameter x 0.5 and x 1.5) see the sensitivity chapter.",
-        _share_status(cases - failures, cases),
-        "It fails for moves with almost no spare time when the drive's inertia setting is far from the "
-        "pose's inertia; and the optimal curve costs more energy and tracks worse (chapter 'The trade-off').")
+        f"Holds in {held_paper} of {len(paper_cases)} single-axis moves at the paper's protocol (comparators at "
+        f"amax)" + (f", failing with almost no spare time ({thresholds} the shortest time)" if thresholds else "")
+        + f"; in {len(compared) - len(study.failures)} of {len(compared)} cases over the comparators' "
+        f"acceleration (protocol chapter); {len(study.clear_failures)} fail by more than the simulation's "
+        f"timing resolution ({study.timing_resolution_pct:.1f} points).",
+        _share_status(len(compared) - len(study.failures), len(compared)),
+        "The size of the gap is set by the comparators' acceleration and the spare time; with the comparators "
+        "at their smallest feasible acceleration the profiles differ little, and the ordering fails where the "
+        "drive's inertia setting is far from the pose's inertia (protocol chapter). The optimal curve also "
+        "costs more energy and tracks worse (chapter 'The trade-off').")
 
 
 def _share_status(held, compared):
