@@ -25,9 +25,15 @@ $(STAMP): requirements.lock pyproject.toml
 	$(REGISTER_KERNEL)
 	@touch $(STAMP)
 
-# A clean build each time: every notebook runs, no stale page survives.
+# A clean build each time: every notebook runs, no stale page survives. The notebooks run first,
+# as many at a time as there are cores (jupyter-cache), into a cache made fresh for this build;
+# Sphinx then takes their outputs. 43_speed is left to the build itself, which runs it alone,
+# so that its timings see a quiet machine.
+CACHE := _build/.jupyter_cache
 book: $(STAMP)
-	rm -rf _build/html _build/.doctrees _build/jupyter_execute
+	rm -rf _build/html _build/.doctrees _build/jupyter_execute $(CACHE)
+	yes | $(BIN)/jcache notebook -p $(CACHE) add $$(ls notebooks/*.ipynb | grep -v 43_speed) >/dev/null
+	$(BIN)/jcache project -p $(CACHE) execute --executor local-parallel --timeout 300 --verbosity WARNING
 	$(BIN)/jupyter-book build . -W -n --keep-going
 
 test: $(STAMP)

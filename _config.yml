@@ -7,7 +7,10 @@ exclude_patterns: [".venv/*", "_build/*", "README.md", ".pytest_cache/*", "**.ip
                    "binder/*", "benchmarks/*", "tests/*", "tools/*"]
 
 execute:
-  execute_notebooks: force   # every build runs every notebook; no cache is taken from the repo
+  # every build runs every notebook: `make book` fills a fresh cache (two notebooks at a time)
+  # and the build takes the outputs from it; no cache is taken from the repository
+  execute_notebooks: cache
+  cache: _build/.jupyter_cache
   timeout: 300
   allow_errors: false
 

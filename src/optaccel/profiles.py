@@ -304,8 +304,9 @@ class SProfile:
     def _phase_extremes(self):
         # velocity peaks where the acceleration crosses zero inside a phase
         peaks = [abs(v) for v in self.phase_velocities]
+        # the states are at the phases' starts (and the end): one more than the phases, the last unused
         for dt, j, v, acc in zip(self.phase_durations, self.phase_jerks,
-                                 self.phase_velocities, self.phase_accelerations, strict=True):
+                                 self.phase_velocities, self.phase_accelerations, strict=False):
             if j != 0.0 and 0.0 < -acc / j < dt:
                 peaks.append(abs(v - 0.5 * acc * acc / j))
         return peaks
