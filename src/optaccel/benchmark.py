@@ -188,7 +188,7 @@ class SimulationBenchmark:
 
     @property
     def speedup(self):
-        """Batch rate over per-move rate (goal: at least 100)."""
+        """Batch rate over per-move rate (the goal is at least 100)."""
         return self.batch_rate / self.per_move_rate
 
     def line(self):

@@ -144,7 +144,7 @@ TIE_PCT = 1e-6
 #: Readings of the gate move's continuous-curve command (:func:`gate_move`).
 READINGS = ("segments", "curve")
 
-#: Knot spacing of the curve reading: chord-length spacing leaves the vertical stroke on the gate.
+#: Knot spacing of the curve reading (chord-length spacing leaves the vertical stroke on the gate).
 CURVE_KNOTS = "centripetal"
 
 

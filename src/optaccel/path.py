@@ -285,7 +285,7 @@ class PathJointProfile:
     """One joint of the robot moved along a curve by a path profile.
 
     Offers the :class:`optaccel.profiles.Profile` interface; the peaks are
-    taken on :data:`PEAK_SAMPLES` times, except that ``peak_jerk`` is
+    taken on ``PEAK_SAMPLES`` (4001) times, except that ``peak_jerk`` is
     infinite when the path profile's acceleration jumps (a T profile) and
     the joint moves.
 

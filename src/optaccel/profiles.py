@@ -9,10 +9,10 @@ experiments and figures treat the optimal T, the traditional T, the S
 curve and a move through via points (:class:`SegmentedProfile`) alike.
 
 One sampling contract holds for all of them: ``sample`` accepts times in
-``[0, duration]`` (with a slack of :data:`TIME_RTOL` times the duration,
+``[0, duration]`` (with a slack of :data:`optaccel.profiles.TIME_RTOL` times the duration,
 clipped) and raises ``ValueError`` for any other time, NaN included.  A
 caller that wants a profile to hold its end state afterwards clips the
-times itself.  The three-phase integration (:func:`_three_phase_state`)
+times itself.  The three-phase integration (``_three_phase_state``)
 is written once here and serves the samples of the T and ramp profiles
 and the end-state checks of :mod:`optaccel.paper` and of the tests.
 
@@ -28,7 +28,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-__all__ = ["Profile", "TProfile", "RampProfile", "SProfile", "SegmentedProfile"]
+__all__ = ["TIME_RTOL", "Profile", "TProfile", "RampProfile", "SProfile", "SegmentedProfile"]
 
 #: Sample times may exceed ``[0, duration]`` by this fraction of the
 #: duration (accumulated rounding of a time grid); they are clipped.

@@ -184,7 +184,7 @@ class ProtocolStudy:
     Attributes
     ----------
     cases : tuple of ProtocolCase
-    s_curve_min_accel_ratio : dict of (str, float, float) to float
+    s_curve_min_accel_ratio : dict
         For each ``(axis, distance_fraction, duration_ratio)``, the smallest
         acceleration ratio at which the S curve (same jerk time) makes
         ``tf``; ``inf`` if not even at ``amax``.  The traditional T's is 1:
@@ -221,7 +221,7 @@ class ProtocolStudy:
 
     @property
     def timing_resolution_pct(self):
-        """Largest peak difference of two profiles that differ by microseconds [points].
+        """Peak difference of two profiles microseconds apart [points].
 
         At an acceleration ratio of 1 the traditional T is the optimal T
         up to a cruise of microseconds; their simulated peaks still differ,

@@ -119,6 +119,9 @@ __all__ = [
     "rest_state",
     "reference_commands",
     "simulate_axes",
+    "BATCH_BLOCK_STEPS",
+    "BatchResponse",
+    "simulate_batch",
 ]
 
 #: State names of :func:`closed_loop`, in order.

@@ -336,14 +336,15 @@ class SynchronisationComparison:
         Start and end joints [rad, m, m, rad].
     tf : float
         The common duration [s].
-    peak_velocity : ndarray, shape (4 strategies, 4 axes)
-        Largest ``|joint velocity|`` [rad/s or m/s].
-    peak_acceleration : ndarray, shape (4 strategies, 4 axes)
+    peak_velocity : ndarray, shape (4, 4)
+        Largest ``|joint velocity|`` [rad/s or m/s]; a row per rule of
+        ``strategies``, a column per axis (the same for the arrays below).
+    peak_acceleration : ndarray, shape (4, 4)
         Largest ``|joint acceleration|`` [rad/s^2 or m/s^2].
-    peak_torque_pct : ndarray, shape (4 strategies, 4 axes)
+    peak_torque_pct : ndarray, shape (4, 4)
         Largest ``|motor torque|`` of the planned motion (rigid-body
         inverse dynamics with friction, no drive simulation), % of rated.
-    shape_deviation : ndarray, shape (4 strategies,)
+    shape_deviation : ndarray, shape (4,)
         :func:`shape_deviation` of each rule's profiles: 0 for a straight
         joint path.
     """
@@ -514,7 +515,7 @@ class SynchronisationStudy:
 
         Returns
         -------
-        ndarray, shape (4 strategies, 4 axes)
+        ndarray, shape (4, 4)
             Ties count for every rule within ``1e-9`` relative (plus
             :data:`optaccel.experiments.TIE_PCT` for torque).
         """
@@ -537,7 +538,7 @@ class SynchronisationStudy:
 
         Returns
         -------
-        ndarray, shape (4 strategies, 4 axes)
+        ndarray, shape (4, 4)
         """
         values = self._stack(quantity)
         return np.quantile(values / values[:, :1, :], q, axis=0)
@@ -552,7 +553,7 @@ class SynchronisationStudy:
 
         Returns
         -------
-        ndarray, shape (4 strategies,)
+        ndarray, shape (4,)
         """
         return np.mean(self._stack("shape_deviation") <= tolerance, axis=0)
 

@@ -94,7 +94,7 @@ class PiecewiseAccelerationProfile:
         Boundary positions, duration [s] and boundary velocities.
     phase_durations : ndarray, shape (p,)
         Duration of each piece [s]; they sum to ``tf``.
-    phase_positions, phase_velocities : ndarray, shape (p + 1,)
+    phase_positions, phase_velocities : ndarray, shape (pieces + 1,)
         Position and velocity at the start of each piece (and the end).
     phase_accelerations : ndarray, shape (p,)
         Acceleration of each piece.

@@ -111,7 +111,7 @@ def rigid_peak_torque_pct(joint_profiles, axis, params=None, *, step_s=RIGID_STE
     joint_profiles : sequence of 4 Profile
         One per joint (order of :data:`optaccel.parameters.AXES`); any
         profile kind, for instance ``move.joint_profiles`` of a
-        :class:`MoveResult`, or the optimal S curve's.
+        :class:`optaccel.experiments.MoveResult`, or the optimal S curve's.
     axis : str
         The axis whose torque is taken.
     params : RobotParameters, optional
