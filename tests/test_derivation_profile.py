@@ -343,8 +343,11 @@ def cached_functions(module):
     return [f for f in vars(module).values() if hasattr(f, "cache_clear")]
 
 
-def test_derivation_time():
-    """Time the derivations from cold caches: the profile's <= 10 s, with the errata and the arm <= 30 s."""
+def test_derivations_from_cold_caches():
+    """Check every derivation runs from cold caches (no hidden order dependence); the time is printed.
+
+    Not a timed test (the house rule): the seconds are reported with ``-s``, not asserted.
+    """
     errata_module = importlib.import_module("optaccel.derivation.errata")
     arm_module = importlib.import_module("optaccel.derivation.arm")
     for module in (P, errata_module, arm_module):
@@ -366,8 +369,8 @@ def test_derivation_time():
     total = time.perf_counter() - start
     print(f"\nderivations from cold caches: profile {profile_seconds:.2f} s, "
           f"+ errata {errata_seconds:.2f} s, + every arm function {total:.2f} s")
-    assert profile_seconds <= 10.0
-    assert total <= 30.0
+    assert all(f.cache_info().currsize > 0 for f in cached_functions(P) if f.cache_info().maxsize != 0
+               and f.__name__ in P.__all__), "a derivation left its cache empty"
 
 
 def test_numeric_code_does_not_import_sympy():
