@@ -106,6 +106,7 @@ def test_ignored_output_is_a_placeholder(path):
             continue
         texts = ["".join(o.get("text", "")) for o in cell.get("outputs", [])]
         assert len(texts) == 1 and texts[0].startswith(PLACEHOLDER), (path.name, texts)
+
 def test_provenance_extension_serves_the_footer_and_the_cite_page():
     """Check provenance is registered and the cite page generates its BibTeX and listing."""
     assert CONFIG["sphinx"]["local_extensions"].get("provenance") == "book/_ext", CONFIG["sphinx"]
@@ -115,3 +116,21 @@ def test_provenance_extension_serves_the_footer_and_the_cite_page():
         assert f"```{directive}" in cite, directive
     assert "@misc" not in cite, "book/cite.md: a hand-written BibTeX entry (generate it from CITATION.cff)"
     assert "make pdf" in cite and "tagged release" in cite, "book/cite.md: PDF or release citation missing"
+
+
+def figure_captions():
+    """Return {figure name: caption} of every named figure of the notebooks."""
+    captions = {}
+    for path in notebooks():
+        for cell in json.loads(path.read_text())["cells"]:
+            figure = cell.get("metadata", {}).get("mystnb", {}).get("figure", {})
+            if "name" in figure:
+                captions[figure["name"]] = figure.get("caption", "")
+    return captions
+
+
+@pytest.mark.parametrize("number", range(1, 13))
+def test_paper_figure_caption_starts_with_its_paper_number(number):
+    """Check the caption of fig-paper-N starts with "Paper Fig. N" (searchable by the paper's number)."""
+    caption = figure_captions()[f"fig-paper-{number}"]
+    assert re.match(rf"Paper Fig\. {number}\b(?!\.\d)", caption), f"fig-paper-{number}: {caption[:80]!r}"
