@@ -134,3 +134,30 @@ def test_paper_figure_caption_starts_with_its_paper_number(number):
     """Check the caption of fig-paper-N starts with "Paper Fig. N" (searchable by the paper's number)."""
     caption = figure_captions()[f"fig-paper-{number}"]
     assert re.match(rf"Paper Fig\. {number}\b(?!\.\d)", caption), f"fig-paper-{number}: {caption[:80]!r}"
+
+
+def notebook_math_text(path):
+    """Return the markdown and code sources and the stored LaTeX outputs of a notebook."""
+    parts = []
+    for cell in json.loads(path.read_text())["cells"]:
+        parts.append("".join(cell["source"]))
+        for output in cell.get("outputs", []):
+            parts.append("".join(output.get("data", {}).get("text/latex", "")))
+    return "\n".join(parts)
+
+
+#: The paper's displayed equations the book shows, by the chapter that shows them (eqs. 2, 3
+#: and 5 are set against their derivations on the errata page, eq. 5 is missing from the paper).
+TAGGED_EQUATIONS = {"12_lagrange": (1, 4), "21_velocity_plane": (6,),
+                    "22_profile_derivation": tuple(range(7, 16))}
+
+
+@pytest.mark.parametrize("name", sorted(TAGGED_EQUATIONS))
+def test_paper_equations_carry_the_paper_number(name):
+    """Check each paper equation of a chapter is displayed with ``\\tag{N}``, once."""
+    text = notebook_math_text(ROOT / "notebooks" / f"{name}.ipynb")
+    for number in TAGGED_EQUATIONS[name]:
+        count = len(re.findall(rf"\\tag\{{{number}\}}", text))
+        assert count == 1, f"{name}: \\tag{{{number}}} appears {count} times"
+    # no equation of the paper keeps a book number (a Sphinx :label: numbers it "(2.1)")
+    assert ":label: eq-" not in text, name
