@@ -161,3 +161,41 @@ def test_paper_equations_carry_the_paper_number(name):
         assert count == 1, f"{name}: \\tag{{{number}}} appears {count} times"
     # no equation of the paper keeps a book number (a Sphinx :label: numbers it "(2.1)")
     assert ":label: eq-" not in text, name
+
+
+def colab_cell_source():
+    """Return the source of the first cell of every notebook, built from ``CITATION.cff``.
+
+    In Colab (``google.colab`` imported) and only when ``optaccel`` is not
+    importable it installs the release ``v<version>`` from the repository, with
+    the lock's versions as constraints (its hashes are CPython 3.11's, Colab
+    runs another Python); anywhere else it does nothing and prints nothing.
+    """
+    citation = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    repository, release = citation["repository-code"], f"v{citation['version']}"
+    lock = repository.replace("https://github.com/", "https://raw.githubusercontent.com/")
+    return f'''# Colab only: install this release of optaccel when it is not importable (a no-op elsewhere).
+import importlib.util
+import sys
+
+if "google.colab" in sys.modules and importlib.util.find_spec("optaccel") is None:
+    import pathlib
+    import subprocess
+    import urllib.request
+
+    lock = "{lock}/{release}/requirements.lock"
+    with urllib.request.urlopen(lock) as response:
+        pins = [line.split()[0] for line in response.read().decode().splitlines() if "==" in line]
+    pathlib.Path("/tmp/optaccel-constraints.txt").write_text("\\n".join(pins) + "\\n")
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "-c", "/tmp/optaccel-constraints.txt",
+                    "optaccel @ git+{repository}@{release}"], check=True)'''
+
+
+@pytest.mark.parametrize("path", notebooks(), ids=lambda p: p.name)
+def test_first_cell_installs_the_release_in_colab_only(path):
+    """Check every notebook opens with the hidden Colab cell, which stores no output."""
+    first = json.loads(path.read_text())["cells"][0]
+    assert first["cell_type"] == "code", f"{path.name}: the first cell is {first['cell_type']}"
+    assert "remove-cell" in first.get("metadata", {}).get("tags", []), f"{path.name}: not tagged remove-cell"
+    assert "".join(first["source"]) == colab_cell_source(), f"{path.name}: the Colab cell differs"
+    assert first.get("outputs") == [], f"{path.name}: the Colab cell stores output {first.get('outputs')}"
