@@ -36,6 +36,7 @@ parts:
   - caption: Reference
     chapters:
       - file: notebooks/report
+      - file: notebooks/concordance
       - file: notebooks/errata
       - file: notebooks/assumptions
       - file: book/cite

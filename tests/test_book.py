@@ -137,18 +137,19 @@ def test_paper_figure_caption_starts_with_its_paper_number(number):
 
 
 def notebook_math_text(path):
-    """Return the markdown and code sources and the stored LaTeX outputs of a notebook."""
+    """Return the markdown sources and the stored LaTeX outputs of a notebook (what is displayed)."""
     parts = []
     for cell in json.loads(path.read_text())["cells"]:
-        parts.append("".join(cell["source"]))
+        if cell["cell_type"] == "markdown":
+            parts.append("".join(cell["source"]))
         for output in cell.get("outputs", []):
             parts.append("".join(output.get("data", {}).get("text/latex", "")))
     return "\n".join(parts)
 
 
-#: The paper's displayed equations the book shows, by the chapter that shows them (eqs. 2, 3
-#: and 5 are set against their derivations on the errata page, eq. 5 is missing from the paper).
-TAGGED_EQUATIONS = {"12_lagrange": (1, 4), "21_velocity_plane": (6,),
+#: The paper's displayed equations, by the chapter that shows them (eq. 5 is missing from the
+#: paper; the errata page sets each printed form against its derivation).
+TAGGED_EQUATIONS = {"11_arm_model": (2, 3), "12_lagrange": (1, 4), "21_velocity_plane": (6,),
                     "22_profile_derivation": tuple(range(7, 16))}
 
 

@@ -14,7 +14,7 @@ import html
 __all__ = ["html_table", "html_cards"]
 
 
-def html_table(header, rows, *, caption=None, formats=None, math=()):
+def html_table(header, rows, *, caption=None, formats=None, math=(), links=()):
     """Rows as an HTML ``<table>``.
 
     Parameters
@@ -29,6 +29,8 @@ def html_table(header, rows, *, caption=None, formats=None, math=()):
         Per column, a format spec for numbers (e.g. ``".3f"``), or None.
     math : sequence of int, optional
         Columns whose cells are LaTeX, typeset by the book's MathJax.
+    links : sequence of int, optional
+        Columns whose cells are ``(text, href)`` pairs, rendered as links.
 
     Returns
     -------
@@ -49,6 +51,10 @@ def html_table(header, rows, *, caption=None, formats=None, math=()):
             raise ValueError(f"row {row!r} has {len(row)} cells for {len(header)} columns")
         cells = []
         for column, (value, spec) in enumerate(zip(row, formats, strict=True)):
+            if column in links:
+                text, href = value
+                cells.append(f'<td><a href="{html.escape(href)}">{html.escape(text)}</a></td>')
+                continue
             text = format(value, spec) if spec and isinstance(value, (int, float)) else str(value)
             if column in math and text:
                 cells.append(f'<td><span class="math notranslate nohighlight">'
