@@ -158,10 +158,9 @@ return Array.from((column || document).querySelectorAll('img'))
 """
 
 
-# Pages known to fail the layout check when it was written (2026-12-16): the errata cards cut
-# off seven wide inline equations (eqs. 3, 5, 13, 14 ...) at 660 px.  Strict: once a page is
-# fixed its entry must go.
-KNOWN_LAYOUT_FAILURES = {"notebooks/errata.html"}
+# Pages known to fail the layout check.  Strict: once a page is fixed its entry must go.  (The
+# errata cards cut off their wide formulas until they became scrolling div.math blocks.)
+KNOWN_LAYOUT_FAILURES = set()
 
 
 def layout_params():

@@ -71,25 +71,30 @@ def html_cards(cards):
 
     Parameters
     ----------
-    cards : iterable of (str, sequence of (str, str, bool))
-        ``(title, fields)``; each field is ``(label, text, is_math)``, and
-        a math field is typeset as display math, scrolling sideways when it
-        is wider than the page.
+    cards : iterable of tuple
+        ``(title, fields)`` or ``(title, fields, kind)``; each field is
+        ``(label, text, is_math)``, and a math field is typeset as display
+        math, scrolling sideways when it is wider than the page.  A
+        ``kind`` (a word such as an erratum's verdict) adds the CSS class
+        ``optaccel-card-<kind>``, which the book's stylesheet colours.
 
     Returns
     -------
     str
     """
     out = []
-    for title, fields in cards:
-        out.append(f'<div class="optaccel-card"><p><strong>{html.escape(title)}</strong></p>')
+    for card in cards:
+        title, fields, *kind = card
+        classes = "optaccel-card" + "".join(f" optaccel-card-{html.escape(k)}" for k in kind)
+        out.append(f'<div class="{classes}"><p><strong>{html.escape(title)}</strong></p>')
         for label, text, is_math in fields:
             if not text:
                 out.append(f"<p><em>{html.escape(label)}:</em> &mdash;</p>")
             elif is_math:
-                out.append(f'<p><em>{html.escape(label)}:</em></p><div style="overflow-x: auto">'
-                           f'<span class="math notranslate nohighlight">\\[{html.escape(text)}\\]'
-                           "</span></div>")
+                # a div.math, not a span: the theme lets a display formula's container scroll
+                out.append(f'<p><em>{html.escape(label)}:</em></p><div class="optaccel-scroll">'
+                           f'<div class="math notranslate nohighlight">\\[{html.escape(text)}\\]'
+                           "</div></div>")
             else:
                 out.append(f"<p><em>{html.escape(label)}:</em> {html.escape(text)}</p>")
         out.append("</div>")

@@ -17,6 +17,11 @@ eqs. 2-3, the dynamics ``D, h, G`` of eqs. 4-5); eq. 1, the principle, is
 checked on a general Lagrangian against
 :class:`sympy.physics.mechanics.LagrangesMethod`.
 
+The evidence for the printed forms is the paper's extracted text
+(:data:`EXTRACTED`), which is lossy exactly where formulas are; so a
+verdict rests on the derivation, and :func:`eq13_counterexample` checks the
+one "differs" on a move, in exact arithmetic.
+
 This module holds no numeric code.
 """
 
@@ -31,7 +36,7 @@ from sympy.parsing.sympy_parser import parse_expr
 from optaccel.derivation import arm, profile
 
 __all__ = ["Erratum", "errata", "agree", "VERDICTS", "PRINTED", "printed_equation",
-           "derived_equation"]
+           "derived_equation", "EXTRACTED_SOURCE", "EXTRACTED", "RootCheck", "eq13_counterexample"]
 
 #: The values of :attr:`Erratum.verdict`.
 VERDICTS = ("agrees", "differs", "missing")
@@ -98,6 +103,18 @@ PRINTED = {
            "Eq(t_2, t_f + 2*(theta_0 - theta_f + v_c*t_f)*(v_f - v_c)"
            "/((v_c - v_0)**2 + (v_f - v_c)**2))",
            "Eq(a, ((v_c - v_0)**2 + (v_f - v_c)**2)/(2*(theta_0 - theta_f + v_c*t_f)))"],
+}
+
+#: The extracted text of the paper that is the evidence for the printed forms (it sits beside
+#: the digest ``shared/paper/PAPER.md``); it carries no page or column numbers.
+EXTRACTED_SOURCE = "000_fe84324ead845cbd.txt"
+
+#: Verbatim lines of :data:`EXTRACTED_SOURCE`, per equation: ``(first line, last line, text)``
+#: (lines counted from 1).  Eq. 2's denominator ``2 l_c sqrt(z_a**2 + x_c**2)`` comes out as
+#: "2c z2a+x2c": the extraction drops the ``l``, the root sign and the exponents' position.
+EXTRACTED = {
+    "2": (148, 156, "β=∠ACB-∠ACO=\n\narccosz\n2\na+x2c+l2c-l2a\n2c z2a+x2c\n\n-arctanzaxc\n(2)"),
+    "13": (354, 359, "t1=t2=-k1± k21-4(vf-v0)k2\n2c\n\na=vf-v02t1-tf\n\n(13)"),
 }
 
 _PRINTED_LATEX = {
@@ -410,3 +427,102 @@ def errata():
         "admissible profile that ends in its cruise (vf = vc, t2 = tf); the planner allows "
         "t2 = tf."))
     return tuple(records)
+
+
+@dataclass(frozen=True)
+class RootCheck:
+    """Eq. 13's roots, printed and derived, on a move and its slowed copy.
+
+    Attributes
+    ----------
+    move : dict
+        ``theta0, thetaf, tf, v0, vf`` of the move [rad, s, rad/s].
+    scale : int
+        The slow-motion factor: the copy has ``scale * tf`` and the
+        velocities divided by ``scale`` (the same path, slower).
+    printed : tuple of float
+        The two roots with the printed denominator ``2c`` (not a time: a
+        length over a length).
+    derived : tuple of float
+        The two roots with the derived denominator ``2(vf - v0)`` [s].
+    printed_residual : tuple of float
+        Eq. 10's left side at each printed root [rad s]; zero at a root.
+    derived_residual : tuple of float
+        Eq. 10's left side at each derived root [rad s].
+    printed_slow : tuple of float
+        The printed roots of the slow-motion copy.
+    derived_slow : tuple of float
+        The derived roots of the slow-motion copy.
+    """
+
+    move: dict
+    scale: int
+    printed: tuple
+    derived: tuple
+    printed_residual: tuple
+    derived_residual: tuple
+    printed_slow: tuple
+    derived_slow: tuple
+
+
+def eq13_counterexample(theta0=0, thetaf=2, tf=2, v0=0, vf=1, scale=2):
+    """Eq. 13 as printed and as derived on one move, in exact arithmetic.
+
+    A time must scale with the move: the slow-motion copy (``scale * tf``,
+    velocities over ``scale``) has switch times ``scale`` times longer.
+    The derived roots do; the printed ones, whose denominator ``2c`` is a
+    length, do not, and they are no roots of eq. 10.
+
+    Parameters
+    ----------
+    theta0 : int or sympy.Rational, optional
+        Start position [rad].
+    thetaf : int or sympy.Rational, optional
+        End position [rad].
+    tf : int or sympy.Rational, optional
+        Duration [s], positive.
+    v0 : int or sympy.Rational, optional
+        Start velocity [rad/s].
+    vf : int or sympy.Rational, optional
+        End velocity [rad/s], not ``v0`` (eq. 13 is the case ``vf != v0``).
+    scale : int, optional
+        The slow-motion factor, at least 2.
+
+    Returns
+    -------
+    RootCheck
+    """
+    move = {name: sp.nsimplify(value) for name, value in
+            dict(theta0=theta0, thetaf=thetaf, tf=tf, v0=v0, vf=vf).items()}
+    if not move["tf"] > 0:
+        raise ValueError(f"tf must be positive, got {tf}")
+    if move["vf"] == move["v0"]:
+        raise ValueError("vf must differ from v0 (eq. 13 is the case vf != v0)")
+    if int(scale) != scale or scale < 2:
+        raise ValueError(f"scale must be an integer of at least 2, got {scale}")
+    slow = dict(move, tf=move["tf"] * scale, v0=move["v0"] / scale, vf=move["vf"] / scale)
+    printed_roots = [part.rhs for part in printed_equation("13")[:2]]
+    derived_roots = list(profile.switch_time_roots()[:2])
+    quadratic = profile.switch_time_quadratic().lhs
+
+    def values(move_values, roots):
+        p = profile
+        point = {p.theta0: move_values["theta0"], p.thetaf: move_values["thetaf"],
+                 p.tf: move_values["tf"], p.v0: move_values["v0"], p.vf: move_values["vf"]}
+        point[p.c] = point[p.theta0] - point[p.thetaf] + point[p.v0] * point[p.tf]
+        _, k1_value, k2_value = (x.subs(point) for x in profile.switch_time_coefficients())
+        point.update({p.k1: k1_value, p.k2: k2_value})
+        return [sp.nsimplify(sp.simplify(root.subs(point))) for root in roots], point
+
+    printed, point = values(move, printed_roots)
+    derived, _ = values(move, derived_roots)
+    printed_slow, _ = values(slow, printed_roots)
+    derived_slow, _ = values(slow, derived_roots)
+
+    def residual(root):
+        return float(quadratic.subs(point).subs(profile.t1, root))
+
+    return RootCheck({name: float(value) for name, value in move.items()}, int(scale),
+                     tuple(float(x) for x in printed), tuple(float(x) for x in derived),
+                     tuple(residual(x) for x in printed), tuple(residual(x) for x in derived),
+                     tuple(float(x) for x in printed_slow), tuple(float(x) for x in derived_slow))
