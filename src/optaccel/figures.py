@@ -121,36 +121,56 @@ def fig1(params=None, poses=FIG1_POSES):
     params = params or load_parameters()
     fig, ax = plt.subplots(figsize=(7.0, 4.6), layout="constrained")
     links = [("A", "D", 3.0), ("B", "C", 2.0), ("C", "E", 2.0), ("D", "F", 3.0)]
+    # label offsets (points): O sits just above A and left of C at the pick pose, B near O
+    offsets = {"O": (-14, 4), "A": (-14, -4), "B": (6, -10), "C": (5, 4), "D": (-14, 4),
+               "E": (5, 4), "F": (5, 4)}
     for index, pose in enumerate(poses):
+        last = index == len(poses) - 1
         q = inverse_kinematics(params, np.asarray(pose, dtype=float))
         alpha, beta = arm_angles(params, q[1], q[2])
         p = {name: np.asarray(xy) for name, xy in arm_points(params, alpha, beta).items()}
-        shade = dict(color="tab:red" if index == len(poses) - 1 else "0.6",
-                     alpha=1.0 if index == len(poses) - 1 else 0.7)
+        shade = dict(color="tab:red" if last else "0.6", alpha=1.0 if last else 0.7)
         for k, (start, end, width) in enumerate(links):
-            label = (f"tool at x = {pose[0]:.2f} m, z = {pose[2]:+.2f} m" if k == 0 else None)
+            label = (f"tool pose x = {pose[0]:.2f} m, z = {pose[2]:+.2f} m (base frame)" if k == 0 else None)
             ax.plot(*zip(p[start], p[end], strict=True), linewidth=width, solid_capstyle="round", label=label,
                     **shade)
         for name, xy in p.items():
-            ax.plot(*xy, "o", markersize=4, color="black" if index == len(poses) - 1 else "0.5")
-            if index == len(poses) - 1:
-                ax.annotate(name, xy, textcoords="offset points", xytext=(5, 4), fontsize="small")
-        if index == len(poses) - 1:
-            ax.annotate(f"α = {np.degrees(alpha):.1f}°, β = {np.degrees(beta):.1f}°",
-                        p["F"], textcoords="offset points", xytext=(-120, -22), fontsize="small")
+            ax.plot(*xy, "o", markersize=4, color="black" if last else "0.5")
+            if last:
+                ax.annotate(name, xy, textcoords="offset points", xytext=offsets[name], fontsize="small")
+        if index == 0:  # the pick pose: its angles are the larger, the arcs readable
+            _angle_arcs(ax, p, alpha, beta)
     # the two slider guides: vertical through O (pin A), horizontal through O (pin C)
     ax.axvline(0.0, color="0.3", linewidth=0.8, linestyle="--")
     ax.axhline(0.0, color="0.3", linewidth=0.8, linestyle="--")
-    ax.text(-0.03, 0.35, "vertical slider, pin A (za)", fontsize="x-small", rotation=90,
+    ax.text(-0.03, 0.35, "vertical slider: pin A at (0, -za)", fontsize="x-small", rotation=90,
             ha="right", va="bottom")
-    ax.text(ax.get_xlim()[1] - 0.05, -0.06, "horizontal slider, pin C (xc)", fontsize="x-small",
+    ax.text(ax.get_xlim()[1] - 0.05, -0.06, "horizontal slider: pin C at (xc, 0)", fontsize="x-small",
             ha="right", va="top")
     ax.legend(loc="lower right", fontsize="small")
     ax.set_aspect("equal")
-    ax.set_xlabel("x, radial [m]")
-    ax.set_ylabel("z [m]")
+    ax.set_xlabel("x, arm frame, radial from O [m]")
+    ax.set_ylabel("z, arm frame, up from O [m]")
     ax.grid(True, alpha=0.3)
     return fig
+
+
+def _angle_arcs(ax, p, alpha, beta):
+    """Mark alpha (big arm from the vertical, at A) and beta (forearm below the horizontal, at D)."""
+    from matplotlib.patches import Arc
+
+    arm_deg, forearm_deg = 90.0 - np.degrees(alpha), -np.degrees(beta)
+    for centre, start, end, name, radius in ((p["A"], arm_deg, 90.0, "α", 0.5),
+                                             (p["D"], forearm_deg, 0.0, "β", 0.6)):
+        ax.add_patch(Arc(centre, 2 * radius, 2 * radius, theta1=start, theta2=end, color="black",
+                         linewidth=0.9))
+        reference = np.radians(90.0 if name == "α" else 0.0)
+        ax.plot(*zip(centre, centre + 1.2 * radius * np.array([np.cos(reference), np.sin(reference)]),
+                     strict=True), color="black", linewidth=0.6, linestyle=":")
+        middle = np.radians((start + end) / 2)
+        tip = centre + radius * np.array([np.cos(middle), np.sin(middle)])
+        ax.annotate(f"{name} = {abs(end - start):.1f}°", tip, textcoords="offset points", xytext=(4, 0),
+                    fontsize="small", va="center")
 
 
 def fig2(move=None):
@@ -167,11 +187,29 @@ def fig2(move=None):
     from optaccel.construction import CASE_B_MOVE, velocity_construction
 
     construction = velocity_construction(**(move or CASE_B_MOVE))
-    fig, ax = _new_axes()
+    fig, ax = _new_axes((7.0, 4.2))
+    _admissible_region(ax, construction)
     _velocity_plane(ax, construction, quadrilateral=True, cruise_points=False)
-    ax.legend(loc="lower center", fontsize="small")
-    ax.set_title("admissible velocity curves lie in B1 M1 M2 B3", fontsize="medium")
+    fig.legend(loc="outside lower center", ncols=3, fontsize="small")
+    ax.set_title("accelerate-first curves lie in B1 M1 M2 B3; the whole region also holds "
+                 "decelerate-first ones", fontsize="small")
     return fig
+
+
+def _admissible_region(ax, construction, samples=801):
+    """Shade every (t, v) a curve with |a| <= amax, |v| <= vmax from B1 to B3 can pass."""
+    c = construction
+    (t0, v0), (tf, vf) = c.B1, c.B3
+    amax = (c.B2[1] - v0) / (c.B2[0] - t0)  # the slope of B1 B2
+    t = np.linspace(t0, tf, samples)
+    upper = np.minimum.reduce([v0 + amax * (t - t0), vf + amax * (tf - t), np.full_like(t, c.vmax)])
+    lower = np.maximum.reduce([v0 - amax * (t - t0), vf - amax * (tf - t), np.full_like(t, -c.vmax)])
+    ax.fill_between(t, lower, upper, color="tab:blue", alpha=0.10, linewidth=0,
+                    label="admissible region (clipped at ±vmax)")
+    ax.plot(t, lower, color="0.45", linestyle=":", linewidth=1.2)
+    ax.axhline(-c.vmax, color="0.2", linewidth=1.0, linestyle="--")
+    ax.annotate("v = -vmax", (t0, -c.vmax), textcoords="offset points", xytext=(4, 4), ha="left",
+                fontsize="small")
 
 
 def fig3(move=None):
