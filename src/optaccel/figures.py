@@ -355,25 +355,56 @@ def fig7():
 
 
 def _torque_figure(moves, axis, title, bound_pct=None):
-    """Torque % of one axis against time, one curve per profile kind, and the bound's level."""
-    fig, ax = _new_axes()
-    for kind, move in moves.items():
-        response = move.responses[axis]
-        peak = response.peak_torque_pct
-        ax.plot(response.time_s, response.torque_pct,
-                **(STYLE[kind] | dict(label=f"{STYLE[kind]['label']} (peak {peak:.1f} %)")))
-    ax.axhline(0.0, color="0.6", linewidth=0.8)
-    if bound_pct is not None:
-        # the lowest peak any motion of the move and duration can have (optaccel.torque_bound)
-        for level in (bound_pct, -bound_pct):
-            ax.axhline(level, color="0.45", linewidth=0.8, linestyle="--",
-                       label=f"lowest possible peak ({bound_pct:.1f} %)" if level > 0 else None)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("torque [% of rated]")
-    ax.set_title(title, fontsize="medium")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize="small")
+    """Torque % of one axis against time, one curve per profile kind, and the bound's level.
+
+    Below the whole move, two panels zoom in on the first and the last acceleration pulse
+    (the traditional T and S pulses are 50-100 ms wide, too narrow to read on the full axis).
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplot_mosaic([["main", "main"], ["first", "last"]], figsize=(7.0, 5.6),
+                                   height_ratios=(1.6, 1.0), layout="constrained")
+    windows = _pulse_windows(moves, axis)
+    for name, ax in axes.items():
+        for kind, move in moves.items():
+            response = move.responses[axis]
+            peak = response.peak_torque_pct
+            label = f"{STYLE[kind]['label']} (peak {peak:.1f} %)" if name == "main" else None
+            ax.plot(response.time_s, response.torque_pct, **(STYLE[kind] | dict(label=label)))
+        ax.axhline(0.0, color="0.6", linewidth=0.8)
+        if bound_pct is not None:
+            # the lowest peak any motion of the move and duration can have (optaccel.torque_bound)
+            for level in (bound_pct, -bound_pct):
+                ax.axhline(level, color="0.45", linewidth=0.8, linestyle="--",
+                           label=f"lowest possible peak ({bound_pct:.1f} %)"
+                           if level > 0 and name == "main" else None)
+        ax.grid(True, alpha=0.3)
+        if name != "main":
+            ax.set_xlim(*windows[name])
+            ax.set_title(f"zoom: {name} pulse, {1e3 * (windows[name][1] - windows[name][0]):.0f} ms",
+                         fontsize="small")
+            ax.set_xlabel("time [s]")
+    for name in ("first", "last"):
+        axes["main"].axvspan(*windows[name], color="0.85", zorder=0)
+    axes["main"].set_ylabel("torque [% of rated]")
+    axes["main"].set_xlabel("time [s]")
+    for name in ("first", "last"):
+        axes[name].set_ylabel("torque [%]")
+    axes["main"].set_title(title, fontsize="medium")
+    axes["main"].legend(loc="best", fontsize="small")
     return fig
+
+
+def _pulse_windows(moves, axis, threshold=0.3, before_s=0.05, length_s=0.25):
+    """Time windows around the first and the last torque pulse of the steepest profile."""
+    kind = "traditional_t" if "traditional_t" in moves else next(iter(moves))
+    response = moves[kind].responses[axis]
+    torque = np.abs(np.asarray(response.torque_pct))
+    above = np.flatnonzero(torque >= threshold * torque.max())
+    time = np.asarray(response.time_s)
+    first, last = time[above[0]], time[above[-1]]
+    return {"first": (first - before_s, first - before_s + length_s),
+            "last": (last + before_s - length_s, last + before_s)}
 
 
 def fig8(experiment=None, *, bound=True):
@@ -412,7 +443,7 @@ def fig9(experiment=None):
     from optaccel.experiments import gate_move
 
     experiment = gate_move() if experiment is None else experiment
-    fig = plt.figure(figsize=(7.0, 5.6), layout="constrained")
+    fig = plt.figure(figsize=(7.0, 4.4), layout="constrained")
     ax = fig.add_subplot(projection="3d")
     for kind, path in experiment.actual_path_m.items():
         x, y, z = (path * 1e3).T
@@ -423,15 +454,43 @@ def fig9(experiment=None):
     names = ["pick", *(f"via {i}" for i in range(1, len(points) - 1)), "place"]
     for name, point in zip(names, points, strict=True):
         ax.text(*point, f" {name}", fontsize="small")
-    ax.set_box_aspect((1.0, 1.0, 0.45))
+    ax.set_box_aspect((1.0, 1.0, 0.45), zoom=1.05)
     ax.view_init(elev=22.0, azim=-135.0)
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")
     ax.set_zlabel("z [mm]")
-    ax.set_title(f"gate move in {experiment.duration_s:g} s; largest via-point error "
-                 f"{experiment.max_via_point_error_mm:.3g} mm", fontsize="medium")
+    ax.set_title(f"gate move in {experiment.duration_s:g} s; the paths lie within "
+                 f"{_path_spread_mm(experiment):.1f} mm of one another; largest via-point error "
+                 f"{experiment.max_via_point_error_mm:.3g} mm", fontsize="small")
     ax.legend(loc="upper left", fontsize="small")
     return fig
+
+
+def _path_spread_mm(experiment):
+    """The largest distance between the gate move's simulated paths [mm].
+
+    The paths are compared as curves, not at equal times (the profiles
+    pass the points at different times): the largest Hausdorff distance
+    between two of them.
+
+    Parameters
+    ----------
+    experiment : optaccel.experiments.GateExperiment
+        Its ``actual_path_m``, one path per profile kind.
+
+    Returns
+    -------
+    float
+    """
+    from scipy.spatial import cKDTree
+
+    paths = list(experiment.actual_path_m.values())
+    spread = 0.0
+    for i, first in enumerate(paths):
+        for second in paths[i + 1:]:
+            # every point of each path to its nearest point of the other (both ways: Hausdorff)
+            spread = max(spread, cKDTree(second).query(first)[0].max(), cKDTree(first).query(second)[0].max())
+    return 1e3 * spread
 
 
 def _gate_torque(experiment, axis, bound):
