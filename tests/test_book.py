@@ -111,6 +111,7 @@ def test_ignored_output_is_a_placeholder(path):
             continue
         texts = ["".join(o.get("text", "")) for o in cell.get("outputs", [])]
         assert len(texts) == 1 and texts[0].startswith(PLACEHOLDER), (path.name, texts)
+
 def test_provenance_extension_serves_the_footer_and_the_cite_page():
     """Check provenance is registered and the cite page generates its BibTeX and listing."""
     assert CONFIG["sphinx"]["local_extensions"].get("provenance") == "book/_ext", CONFIG["sphinx"]
@@ -120,3 +121,87 @@ def test_provenance_extension_serves_the_footer_and_the_cite_page():
         assert f"```{directive}" in cite, directive
     assert "@misc" not in cite, "book/cite.md: a hand-written BibTeX entry (generate it from CITATION.cff)"
     assert "make pdf" in cite and "tagged release" in cite, "book/cite.md: PDF or release citation missing"
+
+
+def figure_captions():
+    """Return {figure name: caption} of every named figure of the notebooks."""
+    captions = {}
+    for path in notebooks():
+        for cell in json.loads(path.read_text())["cells"]:
+            figure = cell.get("metadata", {}).get("mystnb", {}).get("figure", {})
+            if "name" in figure:
+                captions[figure["name"]] = figure.get("caption", "")
+    return captions
+
+
+@pytest.mark.parametrize("number", range(1, 13))
+def test_paper_figure_caption_starts_with_its_paper_number(number):
+    """Check the caption of fig-paper-N starts with "Paper Fig. N" (searchable by the paper's number)."""
+    caption = figure_captions()[f"fig-paper-{number}"]
+    assert re.match(rf"Paper Fig\. {number}\b(?!\.\d)", caption), f"fig-paper-{number}: {caption[:80]!r}"
+
+
+def notebook_math_text(path):
+    """Return the markdown sources and the stored LaTeX outputs of a notebook (what is displayed)."""
+    parts = []
+    for cell in json.loads(path.read_text())["cells"]:
+        if cell["cell_type"] == "markdown":
+            parts.append("".join(cell["source"]))
+        for output in cell.get("outputs", []):
+            parts.append("".join(output.get("data", {}).get("text/latex", "")))
+    return "\n".join(parts)
+
+
+#: The paper's displayed equations, by the chapter that shows them (eq. 5 is missing from the
+#: paper; the errata page sets each printed form against its derivation).
+TAGGED_EQUATIONS = {"11_arm_model": (2, 3), "12_lagrange": (1, 4), "21_velocity_plane": (6,),
+                    "22_profile_derivation": tuple(range(7, 16))}
+
+
+@pytest.mark.parametrize("name", sorted(TAGGED_EQUATIONS))
+def test_paper_equations_carry_the_paper_number(name):
+    """Check each paper equation of a chapter is displayed with ``\\tag{N}``, once."""
+    text = notebook_math_text(ROOT / "notebooks" / f"{name}.ipynb")
+    for number in TAGGED_EQUATIONS[name]:
+        count = len(re.findall(rf"\\tag\{{{number}\}}", text))
+        assert count == 1, f"{name}: \\tag{{{number}}} appears {count} times"
+    # no equation of the paper keeps a book number (a Sphinx :label: numbers it "(2.1)")
+    assert ":label: eq-" not in text, name
+
+
+def colab_cell_source():
+    """Return the source of the first cell of every notebook, built from ``CITATION.cff``.
+
+    In Colab (``google.colab`` imported) and only when ``optaccel`` is not
+    importable it installs the release ``v<version>`` from the repository, with
+    the lock's versions as constraints (its hashes are CPython 3.11's, Colab
+    runs another Python); anywhere else it does nothing and prints nothing.
+    """
+    citation = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    repository, release = citation["repository-code"], f"v{citation['version']}"
+    lock = repository.replace("https://github.com/", "https://raw.githubusercontent.com/")
+    return f'''# Colab only: install this release of optaccel when it is not importable (a no-op elsewhere).
+import importlib.util
+import sys
+
+if "google.colab" in sys.modules and importlib.util.find_spec("optaccel") is None:
+    import pathlib
+    import subprocess
+    import urllib.request
+
+    lock = "{lock}/{release}/requirements.lock"
+    with urllib.request.urlopen(lock) as response:
+        pins = [line.split()[0] for line in response.read().decode().splitlines() if "==" in line]
+    pathlib.Path("/tmp/optaccel-constraints.txt").write_text("\\n".join(pins) + "\\n")
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "-c", "/tmp/optaccel-constraints.txt",
+                    "optaccel @ git+{repository}@{release}"], check=True)'''
+
+
+@pytest.mark.parametrize("path", notebooks(), ids=lambda p: p.name)
+def test_first_cell_installs_the_release_in_colab_only(path):
+    """Check every notebook opens with the hidden Colab cell, which stores no output."""
+    first = json.loads(path.read_text())["cells"][0]
+    assert first["cell_type"] == "code", f"{path.name}: the first cell is {first['cell_type']}"
+    assert "remove-cell" in first.get("metadata", {}).get("tags", []), f"{path.name}: not tagged remove-cell"
+    assert "".join(first["source"]) == colab_cell_source(), f"{path.name}: the Colab cell differs"
+    assert first.get("outputs") == [], f"{path.name}: the Colab cell stores output {first.get('outputs')}"

@@ -121,36 +121,56 @@ def fig1(params=None, poses=FIG1_POSES):
     params = params or load_parameters()
     fig, ax = plt.subplots(figsize=(7.0, 4.6), layout="constrained")
     links = [("A", "D", 3.0), ("B", "C", 2.0), ("C", "E", 2.0), ("D", "F", 3.0)]
+    # label offsets (points): O sits just above A and left of C at the pick pose, B near O
+    offsets = {"O": (-14, 4), "A": (-14, -4), "B": (6, -10), "C": (5, 4), "D": (-14, 4),
+               "E": (5, 4), "F": (5, 4)}
     for index, pose in enumerate(poses):
+        last = index == len(poses) - 1
         q = inverse_kinematics(params, np.asarray(pose, dtype=float))
         alpha, beta = arm_angles(params, q[1], q[2])
         p = {name: np.asarray(xy) for name, xy in arm_points(params, alpha, beta).items()}
-        shade = dict(color="tab:red" if index == len(poses) - 1 else "0.6",
-                     alpha=1.0 if index == len(poses) - 1 else 0.7)
+        shade = dict(color="tab:red" if last else "0.6", alpha=1.0 if last else 0.7)
         for k, (start, end, width) in enumerate(links):
-            label = (f"tool at x = {pose[0]:.2f} m, z = {pose[2]:+.2f} m" if k == 0 else None)
+            label = (f"tool pose x = {pose[0]:.2f} m, z = {pose[2]:+.2f} m (base frame)" if k == 0 else None)
             ax.plot(*zip(p[start], p[end], strict=True), linewidth=width, solid_capstyle="round", label=label,
                     **shade)
         for name, xy in p.items():
-            ax.plot(*xy, "o", markersize=4, color="black" if index == len(poses) - 1 else "0.5")
-            if index == len(poses) - 1:
-                ax.annotate(name, xy, textcoords="offset points", xytext=(5, 4), fontsize="small")
-        if index == len(poses) - 1:
-            ax.annotate(f"α = {np.degrees(alpha):.1f}°, β = {np.degrees(beta):.1f}°",
-                        p["F"], textcoords="offset points", xytext=(-120, -22), fontsize="small")
+            ax.plot(*xy, "o", markersize=4, color="black" if last else "0.5")
+            if last:
+                ax.annotate(name, xy, textcoords="offset points", xytext=offsets[name], fontsize="small")
+        if index == 0:  # the pick pose: its angles are the larger, the arcs readable
+            _angle_arcs(ax, p, alpha, beta)
     # the two slider guides: vertical through O (pin A), horizontal through O (pin C)
     ax.axvline(0.0, color="0.3", linewidth=0.8, linestyle="--")
     ax.axhline(0.0, color="0.3", linewidth=0.8, linestyle="--")
-    ax.text(-0.03, 0.35, "vertical slider, pin A (za)", fontsize="x-small", rotation=90,
+    ax.text(-0.03, 0.35, "vertical slider: pin A at (0, -za)", fontsize="x-small", rotation=90,
             ha="right", va="bottom")
-    ax.text(ax.get_xlim()[1] - 0.05, -0.06, "horizontal slider, pin C (xc)", fontsize="x-small",
+    ax.text(ax.get_xlim()[1] - 0.05, -0.06, "horizontal slider: pin C at (xc, 0)", fontsize="x-small",
             ha="right", va="top")
     ax.legend(loc="lower right", fontsize="small")
     ax.set_aspect("equal")
-    ax.set_xlabel("x, radial [m]")
-    ax.set_ylabel("z [m]")
+    ax.set_xlabel("x, arm frame, radial from O [m]")
+    ax.set_ylabel("z, arm frame, up from O [m]")
     ax.grid(True, alpha=0.3)
     return fig
+
+
+def _angle_arcs(ax, p, alpha, beta):
+    """Mark alpha (big arm from the vertical, at A) and beta (forearm below the horizontal, at D)."""
+    from matplotlib.patches import Arc
+
+    arm_deg, forearm_deg = 90.0 - np.degrees(alpha), -np.degrees(beta)
+    for centre, start, end, name, radius in ((p["A"], arm_deg, 90.0, "α", 0.5),
+                                             (p["D"], forearm_deg, 0.0, "β", 0.6)):
+        ax.add_patch(Arc(centre, 2 * radius, 2 * radius, theta1=start, theta2=end, color="black",
+                         linewidth=0.9))
+        reference = np.radians(90.0 if name == "α" else 0.0)
+        ax.plot(*zip(centre, centre + 1.2 * radius * np.array([np.cos(reference), np.sin(reference)]),
+                     strict=True), color="black", linewidth=0.6, linestyle=":")
+        middle = np.radians((start + end) / 2)
+        tip = centre + radius * np.array([np.cos(middle), np.sin(middle)])
+        ax.annotate(f"{name} = {abs(end - start):.1f}°", tip, textcoords="offset points", xytext=(4, 0),
+                    fontsize="small", va="center")
 
 
 def fig2(move=None):
@@ -167,11 +187,29 @@ def fig2(move=None):
     from optaccel.construction import CASE_B_MOVE, velocity_construction
 
     construction = velocity_construction(**(move or CASE_B_MOVE))
-    fig, ax = _new_axes()
+    fig, ax = _new_axes((7.0, 4.2))
+    _admissible_region(ax, construction)
     _velocity_plane(ax, construction, quadrilateral=True, cruise_points=False)
-    ax.legend(loc="lower center", fontsize="small")
-    ax.set_title("admissible velocity curves lie in B1 M1 M2 B3", fontsize="medium")
+    fig.legend(loc="outside lower center", ncols=3, fontsize="small")
+    ax.set_title("accelerate-first curves lie in B1 M1 M2 B3; the whole region also holds "
+                 "decelerate-first ones", fontsize="small")
     return fig
+
+
+def _admissible_region(ax, construction, samples=801):
+    """Shade every (t, v) a curve with |a| <= amax, |v| <= vmax from B1 to B3 can pass."""
+    c = construction
+    (t0, v0), (tf, vf) = c.B1, c.B3
+    amax = (c.B2[1] - v0) / (c.B2[0] - t0)  # the slope of B1 B2
+    t = np.linspace(t0, tf, samples)
+    upper = np.minimum.reduce([v0 + amax * (t - t0), vf + amax * (tf - t), np.full_like(t, c.vmax)])
+    lower = np.maximum.reduce([v0 - amax * (t - t0), vf - amax * (tf - t), np.full_like(t, -c.vmax)])
+    ax.fill_between(t, lower, upper, color="tab:blue", alpha=0.10, linewidth=0,
+                    label="admissible region (clipped at ±vmax)")
+    ax.plot(t, lower, color="0.45", linestyle=":", linewidth=1.2)
+    ax.axhline(-c.vmax, color="0.2", linewidth=1.0, linestyle="--")
+    ax.annotate("v = -vmax", (t0, -c.vmax), textcoords="offset points", xytext=(4, 4), ha="left",
+                fontsize="small")
 
 
 def fig3(move=None):
@@ -317,25 +355,56 @@ def fig7():
 
 
 def _torque_figure(moves, axis, title, bound_pct=None):
-    """Torque % of one axis against time, one curve per profile kind, and the bound's level."""
-    fig, ax = _new_axes()
-    for kind, move in moves.items():
-        response = move.responses[axis]
-        peak = response.peak_torque_pct
-        ax.plot(response.time_s, response.torque_pct,
-                **(STYLE[kind] | dict(label=f"{STYLE[kind]['label']} (peak {peak:.1f} %)")))
-    ax.axhline(0.0, color="0.6", linewidth=0.8)
-    if bound_pct is not None:
-        # the lowest peak any motion of the move and duration can have (optaccel.torque_bound)
-        for level in (bound_pct, -bound_pct):
-            ax.axhline(level, color="0.45", linewidth=0.8, linestyle="--",
-                       label=f"lowest possible peak ({bound_pct:.1f} %)" if level > 0 else None)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("torque [% of rated]")
-    ax.set_title(title, fontsize="medium")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize="small")
+    """Torque % of one axis against time, one curve per profile kind, and the bound's level.
+
+    Below the whole move, two panels zoom in on the first and the last acceleration pulse
+    (the traditional T and S pulses are 50-100 ms wide, too narrow to read on the full axis).
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplot_mosaic([["main", "main"], ["first", "last"]], figsize=(7.0, 5.6),
+                                   height_ratios=(1.6, 1.0), layout="constrained")
+    windows = _pulse_windows(moves, axis)
+    for name, ax in axes.items():
+        for kind, move in moves.items():
+            response = move.responses[axis]
+            peak = response.peak_torque_pct
+            label = f"{STYLE[kind]['label']} (peak {peak:.1f} %)" if name == "main" else None
+            ax.plot(response.time_s, response.torque_pct, **(STYLE[kind] | dict(label=label)))
+        ax.axhline(0.0, color="0.6", linewidth=0.8)
+        if bound_pct is not None:
+            # the lowest peak any motion of the move and duration can have (optaccel.torque_bound)
+            for level in (bound_pct, -bound_pct):
+                ax.axhline(level, color="0.45", linewidth=0.8, linestyle="--",
+                           label=f"lowest possible peak ({bound_pct:.1f} %)"
+                           if level > 0 and name == "main" else None)
+        ax.grid(True, alpha=0.3)
+        if name != "main":
+            ax.set_xlim(*windows[name])
+            ax.set_title(f"zoom: {name} pulse, {1e3 * (windows[name][1] - windows[name][0]):.0f} ms",
+                         fontsize="small")
+            ax.set_xlabel("time [s]")
+    for name in ("first", "last"):
+        axes["main"].axvspan(*windows[name], color="0.85", zorder=0)
+    axes["main"].set_ylabel("torque [% of rated]")
+    axes["main"].set_xlabel("time [s]")
+    for name in ("first", "last"):
+        axes[name].set_ylabel("torque [%]")
+    axes["main"].set_title(title, fontsize="medium")
+    axes["main"].legend(loc="best", fontsize="small")
     return fig
+
+
+def _pulse_windows(moves, axis, threshold=0.3, before_s=0.05, length_s=0.25):
+    """Time windows around the first and the last torque pulse of the steepest profile."""
+    kind = "traditional_t" if "traditional_t" in moves else next(iter(moves))
+    response = moves[kind].responses[axis]
+    torque = np.abs(np.asarray(response.torque_pct))
+    above = np.flatnonzero(torque >= threshold * torque.max())
+    time = np.asarray(response.time_s)
+    first, last = time[above[0]], time[above[-1]]
+    return {"first": (first - before_s, first - before_s + length_s),
+            "last": (last + before_s - length_s, last + before_s)}
 
 
 def fig8(experiment=None, *, bound=True):
@@ -374,7 +443,7 @@ def fig9(experiment=None):
     from optaccel.experiments import gate_move
 
     experiment = gate_move() if experiment is None else experiment
-    fig = plt.figure(figsize=(7.0, 5.6), layout="constrained")
+    fig = plt.figure(figsize=(7.0, 4.4), layout="constrained")
     ax = fig.add_subplot(projection="3d")
     for kind, path in experiment.actual_path_m.items():
         x, y, z = (path * 1e3).T
@@ -385,15 +454,43 @@ def fig9(experiment=None):
     names = ["pick", *(f"via {i}" for i in range(1, len(points) - 1)), "place"]
     for name, point in zip(names, points, strict=True):
         ax.text(*point, f" {name}", fontsize="small")
-    ax.set_box_aspect((1.0, 1.0, 0.45))
+    ax.set_box_aspect((1.0, 1.0, 0.45), zoom=1.05)
     ax.view_init(elev=22.0, azim=-135.0)
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")
     ax.set_zlabel("z [mm]")
-    ax.set_title(f"gate move in {experiment.duration_s:g} s; largest via-point error "
-                 f"{experiment.max_via_point_error_mm:.3g} mm", fontsize="medium")
+    ax.set_title(f"gate move in {experiment.duration_s:g} s; the paths lie within "
+                 f"{_path_spread_mm(experiment):.1f} mm of one another; largest via-point error "
+                 f"{experiment.max_via_point_error_mm:.3g} mm", fontsize="small")
     ax.legend(loc="upper left", fontsize="small")
     return fig
+
+
+def _path_spread_mm(experiment):
+    """The largest distance between the gate move's simulated paths [mm].
+
+    The paths are compared as curves, not at equal times (the profiles
+    pass the points at different times): the largest Hausdorff distance
+    between two of them.
+
+    Parameters
+    ----------
+    experiment : optaccel.experiments.GateExperiment
+        Its ``actual_path_m``, one path per profile kind.
+
+    Returns
+    -------
+    float
+    """
+    from scipy.spatial import cKDTree
+
+    paths = list(experiment.actual_path_m.values())
+    spread = 0.0
+    for i, first in enumerate(paths):
+        for second in paths[i + 1:]:
+            # every point of each path to its nearest point of the other (both ways: Hausdorff)
+            spread = max(spread, cKDTree(second).query(first)[0].max(), cKDTree(first).query(second)[0].max())
+    return 1e3 * spread
 
 
 def _gate_torque(experiment, axis, bound):
