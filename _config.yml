@@ -65,7 +65,7 @@ sphinx:
       # numpydoc type words that name no Python object
       - ["py:class", "(optional|array_like|ndarray|callable|sequence|mapping|default.*)"]
       # numpydoc type phrases in Attributes sections: "ndarray, shape (n, 4)", "dict of str to X"
-      - ["py:class", "(shape|[0-9]+|[a-z]|[a-z] - 1|str to .*)"]
+      - ["py:class", "(shape|[0-9]+|[a-zA-Z]|[a-z] - 1|[a-z]+ \\+ 1|str to.*|\\(str, int\\)|set of str)"]
       # third-party classes: no intersphinx inventories offline
       - ["py:.*", "(matplotlib|numpy|scipy|sympy|control|ruckig)\\..*"]
     nb_mime_priority_overrides: [["html", "image/svg+xml", 5]]

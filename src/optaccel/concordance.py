@@ -46,7 +46,7 @@ STATUSES = {
     "not reproducible": "the book cannot show it",
 }
 
-#: Per paper figure: its page, its status when the book draws it, and why.
+#: Each paper figure (its page, its status when the book draws it, and why).
 FIGURES = {
     1: ("11_arm_model", "reconstructed", "The paper gives no dimensions: drawn from the link names "
         "with assumed link lengths."),
@@ -61,7 +61,7 @@ FIGURES = {
            "assumed model, which compares the peaks, not the curves.") for n in (10, 11, 12)},
 }
 
-#: Per paper equation: the page and the MyST target ("" for the page) that show it.
+#: Each paper equation (the page and the MyST target that show it; "" for the page).
 EQUATION_ANCHORS = {
     1: ("12_lagrange", "eq-paper-1"),
     2: ("11_arm_model", "sec-paper-eqs-2-3"),
