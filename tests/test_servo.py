@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from optaccel import experiments, traditional_t
+from optaccel import experiments, simulation, traditional_t
 from optaccel.dynamics import gravity_torque, reflected_inertia, transmission_ratios
 from optaccel.kinematics import inverse_kinematics
 from optaccel.parameters import AXES, load_parameters
@@ -186,7 +186,7 @@ def test_python_control_agrees_with_solve_ivp(params):
     tuning = drive_tunings(params)[AXES.index("vertical")]
     t = grid(0.12)
     profile = traditional_t(0.0, 6.0, 0.1, vmax=200.0, amax=4000.0)
-    position, velocity, acceleration = experiments._sample_then_rest(profile, t)
+    position, velocity, acceleration = simulation._sample_then_rest(profile, t)
     plant = 1.2 * tuning.inertia_kgm2  # the feed-forward's inertia setting is 20 % off
     load = 2.9 + 0.3 * np.sign(velocity) + (plant - tuning.rotor_inertia_kgm2) * 1.1 * acceleration
     response = simulate(tuning, position, acceleration, load, plant)
@@ -236,7 +236,7 @@ def test_disturbance_model_agrees_with_a_nonlinear_plant(params, axis):
     distance = 0.06 if axis == "horizontal" else 0.25
     profile = traditional_t(start[k], start[k] + distance, 0.6, vmax=limits.vmax, amax=limits.amax)
     t = grid(0.7)
-    position, velocity, acceleration = experiments._sample_then_rest(profile, t)
+    position, velocity, acceleration = simulation._sample_then_rest(profile, t)
     table = np.linspace(start[k] - 0.1 * distance, start[k] + 1.1 * distance, 2001)
     poses = np.tile(start, (table.size, 1))
     poses[:, k] = table

@@ -21,7 +21,7 @@ import math
 import numpy as np
 import pytest
 
-from optaccel import experiments
+from optaccel import experiments, simulation
 from optaccel.experiments import KINDS
 from optaccel.kinematics import inverse_kinematics
 from optaccel.parameters import AXES
@@ -141,7 +141,7 @@ def check_agreement(planned_jobs, labels, substeps):
 def test_batch_agrees_with_the_per_move_path_on_random_moves(params):
     """Check 200+ seeded single-axis moves, padded to the longest in one batch, move by move."""
     jobs, labels = random_jobs(params, np.random.default_rng(10), 84)
-    planned = [experiments._planned_job(*job, settle_s=experiments.SETTLE_S, substeps=2) for job in jobs]
+    planned = [simulation._planned_job(*job, settle_s=experiments.SETTLE_S, substeps=2) for job in jobs]
     lengths = {p["samples"] for p in planned}
     assert len(lengths) > 50  # the batch really mixes durations
     kinds = [kind for p in planned for kind in p["kinds"]]
@@ -157,7 +157,7 @@ def test_batch_agrees_with_the_per_move_path_on_the_figures_moves(params):
     jobs = [(params, {kind: move.joint_profiles for kind, move in result.moves.items()}, axes, 1.0)
             for result, axes in ((fig8, (fig8.axis,)), (gate, AXES))]
     for job, label in zip(jobs, ("fig8", "gate move"), strict=True):
-        planned = experiments._planned_job(*job, settle_s=experiments.SETTLE_S, substeps=substeps)
+        planned = simulation._planned_job(*job, settle_s=experiments.SETTLE_S, substeps=substeps)
         check_agreement([planned], [label], substeps=substeps)
 
 

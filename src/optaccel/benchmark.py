@@ -221,7 +221,7 @@ def fig8_kind_moves(count, seed=2):
         distance in 2.5 s under a random profile, at the figures'
         resolution (:data:`optaccel.experiments.SUBSTEPS`).
     """
-    from optaccel import experiments
+    from optaccel import experiments, simulation
     from optaccel.parameters import load_parameters
 
     params = load_parameters()
@@ -236,7 +236,7 @@ def fig8_kind_moves(count, seed=2):
         kind = experiments.KINDS[rng.integers(3)]
         profiles = experiments._axis_profiles(params, axis, start, end, experiments.FIG8_DURATION_S, limits)
         jobs.append((params, {kind: profiles[kind]}, (axis,), 1.0))
-    planned = [experiments._planned_job(*job, settle_s=experiments.SETTLE_S, substeps=experiments.SUBSTEPS)
+    planned = [simulation._planned_job(*job, settle_s=experiments.SETTLE_S, substeps=experiments.SUBSTEPS)
                for job in jobs]
     arrays = [np.stack([p[name][0] for p in planned]) for name in ("position", "acceleration", "load")]
     inertia = np.stack([p["inertia"][0] for p in planned])

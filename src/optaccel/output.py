@@ -137,8 +137,9 @@ def figure_table(name, experiment):
         of the figure's axis [m or rad, per s, per s^2] and the simulated
         torque [% of rated].
     """
-    from optaccel.experiments import FIGURE_AXES, KINDS, _sample_then_rest
+    from optaccel.experiments import FIGURE_AXES, KINDS
     from optaccel.parameters import AXES
+    from optaccel.simulation import _sample_then_rest
 
     if name != "fig9" and name not in FIGURE_AXES:
         raise ValueError(f"name must be one of fig8 ... fig12, got {name!r}")

@@ -53,7 +53,6 @@ from optaccel.experiments import (
     SETTLE_S,
     SUBSTEPS,
     TIE_PCT,
-    _simulate_jobs,
     axis_limits,
     segment_durations,
     via_velocities,
@@ -63,6 +62,7 @@ from optaccel.optimality import lp_min_peak_acceleration
 from optaccel.parameters import AXES, load_parameters
 from optaccel.planner import InfeasibleError, min_time, plan
 from optaccel.servo import drive_tunings, plant_inertia
+from optaccel.simulation import _simulate_jobs
 
 __all__ = [
     "PROTOCOL_AXES",

@@ -33,7 +33,6 @@ from optaccel.experiments import (
     SETTLE_S,
     TIE_PCT,
     _axis_profiles,
-    _simulate_jobs,
     _single_axis_move,
     axis_limits,
     gate_move,
@@ -41,6 +40,7 @@ from optaccel.experiments import (
 from optaccel.kinematics import inverse_kinematics
 from optaccel.parameters import AXES, assumed_parameters, load_parameters
 from optaccel.planner import InfeasibleError, min_time
+from optaccel.simulation import _sample_then_rest, _simulate_jobs
 
 __all__ = [
     "INERTIA_SETTING",
@@ -50,6 +50,7 @@ __all__ = [
     "move_sensitivity",
     "LinearisationCheck",
     "linearisation_error",
+    "reading_cases",
 ]
 
 
@@ -323,7 +324,7 @@ def linearisation_error(params=None, *, axes=("horizontal", "waist", "vertical")
     import control as ct
 
     from optaccel.dynamics import gravity_torque, reflected_inertia, transmission_ratios
-    from optaccel.experiments import _sample_then_rest, plan_profile
+    from optaccel.experiments import plan_profile
     from optaccel.servo import drive_tunings, plant_inertia, reference_commands, simulate_batch
 
     params = load_parameters() if params is None else params
@@ -402,3 +403,24 @@ def _nonlinear_torque_pct(tuning, ratio, inertia, holding, friction, command, t,
     response = ct.input_output_response(plant, t, 0.0, initial, solve_ivp_kwargs=dict(
         max_step=t[1] - t[0], rtol=1e-7, atol=1e-9))
     return np.ravel(response.outputs) / tuning.rated_torque_nm * 100.0
+
+
+def reading_cases(gates):
+    """The axis-group claim (Figs. 10-12) under each gate-move reading.
+
+    Parameters
+    ----------
+    gates : sequence of GateExperiment
+        For example ``[gate_move(), gate_move(reading="curve")]``.
+
+    Returns
+    -------
+    tuple of optaccel.sensitivity.SensitivityCase
+        One per experiment and figure (``fig10`` waist, ``fig11``
+        horizontal, ``fig12`` vertical), labelled ``"reading=<reading>"``:
+        the three peaks [% of rated], and ``holds`` -- whether the optimal
+        T's is the lowest (ties within :data:`optaccel.experiments.TIE_PCT`).
+    """
+    return tuple(SensitivityCase(label=f"reading={gate.reading}", figure=figure, axis=axis,
+                                 peak_torque_pct=gate.peak_torque_pct(axis))
+                 for gate in gates for figure, axis in FIGURE_AXES.items() if figure != "fig8")

@@ -27,8 +27,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from optaccel.dynamics import inverse_dynamics, joint_forces
-from optaccel.experiments import SingleAxisExperiment, _sample_then_rest
+from optaccel.experiments import SingleAxisExperiment
 from optaccel.parameters import AXES, load_parameters
+from optaccel.simulation import _sample_then_rest
 from optaccel.torque_bound import min_peak_torque_path
 
 __all__ = [
@@ -111,7 +112,7 @@ def rigid_peak_torque_pct(joint_profiles, axis, params=None, *, step_s=RIGID_STE
     joint_profiles : sequence of 4 Profile
         One per joint (order of :data:`optaccel.parameters.AXES`); any
         profile kind, for instance ``move.joint_profiles`` of a
-        :class:`optaccel.experiments.MoveResult`, or the optimal S curve's.
+        :class:`optaccel.simulation.MoveResult`, or the optimal S curve's.
     axis : str
         The axis whose torque is taken.
     params : RobotParameters, optional

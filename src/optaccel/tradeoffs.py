@@ -17,9 +17,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from optaccel.experiments import BEYOND_KINDS, FIGURE_AXES, gate_move, single_axis
 from optaccel.parameters import AXES, load_parameters
 
-__all__ = ["ProfileMetrics", "metrics"]
+__all__ = ["ProfileMetrics", "metrics", "beyond_peaks"]
 
 
 @dataclass(frozen=True)
@@ -84,3 +85,34 @@ def metrics(experiment, params=None):
                 peak_jerk=move.joint_profiles[AXES.index(name)].peak_jerk,
                 peak_torque_rate_pct_s=response.peak_torque_rate_pct_s))
     return tuple(rows)
+
+
+def beyond_peaks(params=None, *, single=None, gate=None):
+    """Simulated peak torque of the beyond-the-paper profiles, per figure.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+    single : SingleAxisExperiment, optional
+        Fig. 8's experiment holding the :data:`optaccel.experiments.BEYOND_KINDS`; default
+        :func:`optaccel.experiments.single_axis` ``(params, kinds=BEYOND_KINDS)``.
+    gate : GateExperiment, optional
+        The gate move holding the :data:`optaccel.experiments.BEYOND_KINDS`; default
+        :func:`optaccel.experiments.gate_move` ``(params, kinds=BEYOND_KINDS)``.
+
+    Returns
+    -------
+    dict of str to dict of str to float
+        For ``"fig8"``, ``"fig10"``, ``"fig11"`` and ``"fig12"``: the largest
+        ``|torque %|`` of the figure's axis (:data:`optaccel.experiments.FIGURE_AXES`) by kind of
+        :data:`optaccel.experiments.BEYOND_KINDS`, as simulated beside the paper's profiles.
+    """
+    params = load_parameters() if params is None else params
+    single = single_axis(params, kinds=BEYOND_KINDS) if single is None else single
+    gate = gate_move(params, kinds=BEYOND_KINDS) if gate is None else gate
+    peaks = {}
+    for name, axis in FIGURE_AXES.items():
+        experiment = single if name == "fig8" else gate
+        peaks[name] = {kind: experiment.moves[kind].peak_torque_pct(axis) for kind in BEYOND_KINDS}
+    return peaks
