@@ -75,7 +75,7 @@ PEAK_RTOL = 1e-9
 
 
 def plan_s(theta0, thetaf, tf, *, vmax, amax, jmax, v0=0.0, vf=0.0):
-    """Jerk-limited profile of duration ``tf`` with the smallest peak ``|a|``.
+    """Jerk-limited profile of duration ``tf``, least peak ``|a|``.
 
     Parameters
     ----------
