@@ -45,7 +45,7 @@ class MoveResult:
     Attributes
     ----------
     kind : str
-        One of :data:`KINDS` or :data:`BEYOND_KINDS`.
+        One of :data:`optaccel.experiments.KINDS` or :data:`optaccel.experiments.BEYOND_KINDS`.
     time_s : ndarray, shape (n,)
         Simulation time [s]: the move and :data:`optaccel.experiments.SETTLE_S` after it.
     joint_profiles : tuple of Profile
@@ -80,14 +80,14 @@ def _simulate(params, profiles_by_kind, axes, *, settle_s, substeps, inertia_set
     """Simulate the named axes of the robot under each kind's joint profiles.
 
     The axes not named follow their plan exactly (their load torques still
-    couple).  One job of :func:`_simulate_jobs`.
+    couple).  One job of ``_simulate_jobs``.
     """
     (results,) = _simulate_jobs([(params, profiles_by_kind, axes, inertia_setting)],
                                 settle_s=settle_s, substeps=substeps)
     return results
 
 
-#: Channel-samples (moves x axes x samples) :func:`_simulate_jobs` plans and simulates at once:
+#: Channel-samples (moves x axes x samples) ``_simulate_jobs`` plans and simulates at once:
 #: about 200 bytes each with the histories (400 MB), far less without.
 JOB_BATCH_SAMPLES = 1 << 21
 
