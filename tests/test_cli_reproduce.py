@@ -196,8 +196,11 @@ def test_ctrl_c_exits_130_and_leaves_no_partial_file(tmp_path):
 
     The signal is sent once fig8's files exist, while the gate move is computed.
     """
+    # a user's Ctrl-C: SIGINT at its default in the child, even where this test runs with it ignored
+    # (a background job of a non-interactive shell ignores SIGINT, and Python keeps it ignored)
     process = subprocess.Popen([sys.executable, "-m", "optaccel", "reproduce", "--out", str(tmp_path)],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 120
     while not (tmp_path / "fig8.svg").exists() and process.poll() is None and time.monotonic() < deadline:
         time.sleep(0.01)
