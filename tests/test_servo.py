@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from optaccel import experiments, simulation, traditional_t
+from optaccel import experiments, sensitivity, simulation, traditional_t
 from optaccel.dynamics import gravity_torque, reflected_inertia, transmission_ratios
 from optaccel.kinematics import inverse_kinematics
 from optaccel.parameters import AXES, load_parameters
@@ -257,28 +257,9 @@ def test_disturbance_model_agrees_with_a_nonlinear_plant(params, axis):
     linear = simulate(tuning, position * ratio, acceleration * ratio, load,
                       plant_inertia(inertia(position), acceleration))
     command = reference_commands(position[::SUBSTEPS] * ratio, PERIOD)
-
-    def update(time, x, u, _params):
-        command_speed, following_error, integral, torque, speed, motor_position = x
-        acceleration_command = command[min(int(time / PERIOD * (1 + 1e-12)), command.size - 1)]
-        speed_error = (tuning.position_gain_per_s * following_error
-                       + tuning.velocity_feedforward * command_speed - speed)
-        reference = (tuning.velocity_gain_nm_s * (speed_error + integral / tuning.velocity_integral_time_s)
-                     + tuning.torque_feedforward * tuning.inertia_kgm2 * acceleration_command)
-        q = motor_position / ratio
-        return [acceleration_command, command_speed - speed, speed_error,
-                tuning.current_bandwidth_rad_s * (reference - torque),
-                (torque - holding(q) - friction(speed)) / inertia(q), speed]
-
-    plant = ct.nlsys(update, lambda time, x, u, _params: x[3], inputs=0, outputs=1, states=6,
-                     name=f"nonlinear_{axis}")
-    hold = holding(position[0])
-    initial = [0.0, 0.0, hold * tuning.velocity_integral_time_s / tuning.velocity_gain_nm_s, hold, 0.0,
-               position[0] * ratio]
-    nonlinear = ct.input_output_response(plant, t, 0.0, initial,
-                                         solve_ivp_kwargs=dict(max_step=PERIOD / SUBSTEPS, rtol=1e-7,
-                                                               atol=1e-9))
-    nonlinear_pct = np.ravel(nonlinear.outputs) / tuning.rated_torque_nm * 100.0
+    # the coupled nonlinear plant is the one the sensitivity page checks the studies' range with
+    nonlinear_pct = sensitivity._nonlinear_torque_pct(tuning, ratio, inertia, holding, friction, command, t,
+                                                      position[0], PERIOD, ct)
     assert linear.peak_torque_pct > 70.0  # the acceleration jumps are tested at full amax
     np.testing.assert_allclose(linear.torque_pct, nonlinear_pct, atol=1.5, err_msg=axis)
     assert linear.peak_torque_pct == pytest.approx(np.max(np.abs(nonlinear_pct)), abs=0.5)
