@@ -36,9 +36,11 @@ module does not plan or simulate drives (:mod:`optaccel.servo`).
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
-from optaccel.kinematics import arm_angle_jacobian, arm_angles
+from optaccel.kinematics import arm_angles
 
 __all__ = [
     "joint_forces",
@@ -78,29 +80,37 @@ def joint_forces(params, q, qd, qdd):
     theta_dd, psi_dd = qdd[..., 0], qdd[..., 3]
     # arm-angle accelerations from the slider accelerations: s = S(alpha, beta) gives
     # sdd = S qdd_arm + (dS/dt) qd_arm, so qdd_arm = K (sdd - (dS/dt) qd_arm)
-    slider_dd = qdd[..., 1:3] - arm.slider_bias_acceleration
-    alpha_dd, beta_dd = np.moveaxis(np.einsum("...ij,...j->...i", arm.jacobian, slider_dd), -1, 0)
-    # d'Alembert on the point masses, in cylindrical coordinates of the turning arm plane
-    radius = arm.radius
-    radius_dd = (arm.radius_a * alpha_dd[..., None] + arm.radius_b * beta_dd[..., None]
-                 + arm.radius_bias)
-    height_dd = (arm.height_a * alpha_dd[..., None] + arm.height_b * beta_dd[..., None]
-                 + arm.height_bias)
-    mass = arm.mass
-    radial_force = mass * (radius_dd - radius * theta_d[..., None] ** 2)
-    vertical_force = mass * (height_dd + params.gravity_m_s2)
-    q_alpha = np.sum(arm.radius_a * radial_force + arm.height_a * vertical_force, axis=-1)
-    q_beta = np.sum(arm.radius_b * radial_force + arm.height_b * vertical_force, axis=-1)
+    alpha_dd, beta_dd = arm.to_arm(qdd[..., 1] - arm.za_bias, qdd[..., 2] - arm.xc_bias)
+    # d'Alembert on the point masses, in cylindrical coordinates of the turning arm plane:
+    # body k's radial acceleration less the centripetal part is p_k R_p + r_k R_r, its
+    # vertical acceleration plus gravity s_k H_s + t_k H_t + g; the generalized forces of
+    # all bodies together are then sums over the bodies' moments (m p^2, m p r, ...)
+    sa, ca, sb, cb = arm.sa, arm.ca, arm.sb, arm.cb
+    ad2, bd2, td2 = arm.alpha_d ** 2, arm.beta_d ** 2, theta_d ** 2
+    radial_p = ca * alpha_dd - sa * (ad2 + td2)
+    radial_r = -sb * beta_dd - cb * (bd2 + td2)
+    height_s = -sa * alpha_dd - ca * ad2
+    height_t = cb * beta_dd - sb * bd2
+    m, gravity = arm.moments, params.gravity_m_s2
+    q_alpha = (ca * (m.pp * radial_p + m.pr * radial_r)
+               - sa * (m.ss * height_s + m.st * height_t + m.s * gravity))
+    q_beta = (-sb * (m.pr * radial_p + m.rr * radial_r)
+              + cb * (m.st * height_s + m.tt * height_t + m.t * gravity))
     # links turning in the plane, and their inertia about the vertical growing with the tilt
-    q_alpha = q_alpha + arm.planar_alpha * alpha_dd - 0.5 * arm.vertical_alpha_da * theta_d ** 2
-    q_beta = q_beta + arm.planar_beta * beta_dd - 0.5 * arm.vertical_beta_db * theta_d ** 2
+    q_alpha = q_alpha + arm.planar_alpha * alpha_dd - 0.5 * arm.vertical_alpha_da * td2
+    q_beta = q_beta + arm.planar_beta * beta_dd - 0.5 * arm.vertical_beta_db * td2
     end = params.bodies.end_inertia_kgm2
-    vertical_rate = (np.sum(2.0 * mass * radius * arm.radius_rate, axis=-1)
-                     + arm.vertical_alpha_da * arm.alpha_d + arm.vertical_beta_db * arm.beta_d)
+    # d/dt of sum m radius^2, with radius = p sa + r cb
+    radius_rate = 2.0 * (arm.alpha_d * ca * (m.pp * sa + m.pr * cb)
+                         - arm.beta_d * sb * (m.pr * sa + m.rr * cb))
+    vertical_rate = (radius_rate + arm.vertical_alpha_da * arm.alpha_d
+                     + arm.vertical_beta_db * arm.beta_d)
     waist = (arm.vertical_inertia + end) * theta_dd + vertical_rate * theta_d + end * psi_dd
     gripper = end * (theta_dd + psi_dd)
-    sliders = np.einsum("...ji,...j->...i", arm.jacobian, np.stack([q_alpha, q_beta], axis=-1))
-    return np.concatenate([waist[..., None], sliders, gripper[..., None]], axis=-1)
+    # slider forces: K^T (Q_alpha, Q_beta)
+    za_force = arm.k_aa * q_alpha + arm.k_ba * q_beta
+    xc_force = arm.k_ax * q_alpha + arm.k_bx * q_beta
+    return np.stack([waist, za_force, xc_force, gripper], axis=-1)
 
 
 def mass_matrix(params, q):
@@ -121,19 +131,25 @@ def mass_matrix(params, q):
     """
     q = _joints(q)
     arm = _Arm(params, q, np.zeros_like(q))
-    # arm-angle inertia, sum of m J^T J plus the links' planar inertia
-    mass = arm.mass
-    d_aa = np.sum(mass * (arm.radius_a ** 2 + arm.height_a ** 2), axis=-1) + arm.planar_alpha
-    d_ab = np.sum(mass * (arm.radius_a * arm.radius_b + arm.height_a * arm.height_b), axis=-1)
-    d_bb = np.sum(mass * (arm.radius_b ** 2 + arm.height_b ** 2), axis=-1) + arm.planar_beta
-    d_arm = np.stack([np.stack([d_aa, d_ab], axis=-1), np.stack([d_ab, d_bb], axis=-1)], axis=-2)
-    sliders = np.einsum("...ki,...kl,...lj->...ij", arm.jacobian, d_arm, arm.jacobian)
+    # arm-angle inertia, sum of m J^T J plus the links' planar inertia (J = d(radius, height)
+    # / d(alpha, beta) = [[p ca, -r sb], [-s sa, t cb]] for each body)
+    m, sa, ca, sb, cb = arm.moments, arm.sa, arm.ca, arm.sb, arm.cb
+    d_aa = m.pp * ca ** 2 + m.ss * sa ** 2 + arm.planar_alpha
+    d_ab = -m.pr * ca * sb - m.st * sa * cb
+    d_bb = m.rr * sb ** 2 + m.tt * cb ** 2 + arm.planar_beta
+    # in the sliders: K^T D K, K = d(alpha, beta) / d(za, xc)
+    k_aa, k_ax, k_ba, k_bx = arm.k_aa, arm.k_ax, arm.k_ba, arm.k_bx
+    zz = k_aa * (d_aa * k_aa + d_ab * k_ba) + k_ba * (d_ab * k_aa + d_bb * k_ba)
+    zx = k_aa * (d_aa * k_ax + d_ab * k_bx) + k_ba * (d_ab * k_ax + d_bb * k_bx)
+    xx = k_ax * (d_aa * k_ax + d_ab * k_bx) + k_bx * (d_ab * k_ax + d_bb * k_bx)
     end = params.bodies.end_inertia_kgm2
     matrix = np.zeros(q.shape + (4,))
     matrix[..., 0, 0] = arm.vertical_inertia + end
     matrix[..., 0, 3] = matrix[..., 3, 0] = end
     matrix[..., 3, 3] = end
-    matrix[..., 1:3, 1:3] = sliders
+    matrix[..., 1, 1] = zz
+    matrix[..., 1, 2] = matrix[..., 2, 1] = zx
+    matrix[..., 2, 2] = xx
     return matrix
 
 
@@ -371,13 +387,30 @@ def _joints(values):
     return array
 
 
+class _Moments(NamedTuple):
+    """Sums over the bodies of ``m`` times products of their coefficients (class ``_Arm``)."""
+
+    pp: float
+    pr: float
+    rr: float
+    ss: float
+    st: float
+    tt: float
+    s: float
+    t: float
+
+
 class _Arm:
-    """Kinematic data of every body of the arm at one state (arrays over the leading axes).
+    """Kinematic data of the arm at one state (arrays over the leading axes).
 
     Body ``k`` sits at radius ``x = p_k sin(alpha) + r_k cos(beta)`` and
     height ``z = s_k cos(alpha) + t_k sin(beta)`` in the arm frame; the
     columns of the coefficient table are the bodies: carriage at A,
     carriage at C, big arm, link BC, link CE, forearm, end mass at F.
+    Every force of the point masses is a sum over the bodies of ``m_k``
+    times a product of two coefficients, so the table enters only through
+    its moments (``_Moments``) and the state through the arm angles' sines
+    and cosines.
     """
 
     def __init__(self, params, q, qd):
@@ -389,27 +422,25 @@ class _Arm:
         r = np.array([0.0, lc, 0.0, s2, lc, s4, lc + ld])
         s = np.array([-la, 0.0, s1 - la, 0.0, s3, lb, lb])
         t = np.array([lc, 0.0, lc, lc - s2, 0.0, lc - s4, -ld])
-        self.mass = np.array([b.vertical_carriage_mass_kg, b.horizontal_carriage_mass_kg,
-                              b.big_arm.mass_kg, b.link_bc.mass_kg, b.link_ce.mass_kg,
-                              b.forearm.mass_kg, b.end_mass_kg])
+        mass = np.array([b.vertical_carriage_mass_kg, b.horizontal_carriage_mass_kg,
+                         b.big_arm.mass_kg, b.link_bc.mass_kg, b.link_ce.mass_kg,
+                         b.forearm.mass_kg, b.end_mass_kg])
+        self.moments = m = _Moments(*(float(np.dot(mass, x * y)) for x, y in
+                                      ((p, p), (p, r), (r, r), (s, s), (s, t), (t, t))),
+                                    float(np.dot(mass, s)), float(np.dot(mass, t)))
         za, xc = q[..., 1], q[..., 2]
         alpha, beta = arm_angles(params, za, xc)
-        self.jacobian = arm_angle_jacobian(params, alpha, beta)
-        alpha_d, beta_d = np.moveaxis(np.einsum("...ij,...j->...i", self.jacobian, qd[..., 1:3]), -1, 0)
-        self.alpha_d, self.beta_d = alpha_d, beta_d
-        sa, ca, sb, cb = (f(x)[..., None] for f, x in
-                          ((np.sin, alpha), (np.cos, alpha), (np.sin, beta), (np.cos, beta)))
-        ad, bd = alpha_d[..., None], beta_d[..., None]
-        self.radius = p * sa + r * cb
-        self.height = s * ca + t * sb
-        self.radius_a, self.radius_b = p * ca, -r * sb       # d radius / d(alpha, beta)
-        self.height_a, self.height_b = -s * sa, t * cb       # d height / d(alpha, beta)
-        self.radius_rate = self.radius_a * ad + self.radius_b * bd
-        self.radius_bias = -p * sa * ad ** 2 - r * cb * bd ** 2
-        self.height_bias = -s * ca * ad ** 2 - t * sb * bd ** 2
-        self.slider_bias_acceleration = np.stack(
-            [-la * np.cos(alpha) * alpha_d ** 2 + lc * np.sin(beta) * beta_d ** 2,
-             -la * np.sin(alpha) * alpha_d ** 2 - lc * np.cos(beta) * beta_d ** 2], axis=-1)
+        sa, ca, sb, cb = np.sin(alpha), np.cos(alpha), np.sin(beta), np.cos(beta)
+        self.sa, self.ca, self.sb, self.cb = sa, ca, sb, cb
+        # K = d(alpha, beta) / d(za, xc) (kinematics.arm_angle_jacobian), entry by entry
+        determinant = la * lc * (ca * cb + sa * sb)
+        self.k_aa, self.k_ax = -lc * sb / determinant, lc * cb / determinant
+        self.k_ba, self.k_bx = -la * ca / determinant, -la * sa / determinant
+        self.alpha_d, self.beta_d = self.to_arm(qd[..., 1], qd[..., 2])
+        ad2, bd2 = self.alpha_d ** 2, self.beta_d ** 2
+        # (dS/dt) qd_arm of the sliders za = la ca - lc sb, xc = la sa + lc cb
+        self.za_bias = -la * ca * ad2 + lc * sb * bd2
+        self.xc_bias = -la * sa * ad2 - lc * cb * bd2
         # planar inertia of the links turning with alpha (ABD, CE) and with beta (BC, DEF)
         alpha_links, beta_links = (b.big_arm, b.link_ce), (b.link_bc, b.forearm)
         self.planar_alpha = sum(link.inertia_kgm2 for link in alpha_links)
@@ -418,9 +449,14 @@ class _Arm:
         # gamma = alpha for ABD and CE, pi/2 + beta for BC and DEF
         spread_alpha = sum(link.inertia_kgm2 - link.axial_inertia_kgm2 for link in alpha_links)
         spread_beta = sum(link.inertia_kgm2 - link.axial_inertia_kgm2 for link in beta_links)
-        tilted = (sum(link.axial_inertia_kgm2 for link in alpha_links) + spread_alpha * np.sin(alpha) ** 2
-                  + sum(link.axial_inertia_kgm2 for link in beta_links) + spread_beta * np.cos(beta) ** 2)
-        self.vertical_alpha_da = spread_alpha * np.sin(2.0 * alpha)
-        self.vertical_beta_db = -spread_beta * np.sin(2.0 * beta)
+        axial = sum(link.axial_inertia_kgm2 for link in alpha_links + beta_links)
+        tilted = axial + spread_alpha * sa ** 2 + spread_beta * cb ** 2
+        self.vertical_alpha_da = 2.0 * spread_alpha * sa * ca
+        self.vertical_beta_db = -2.0 * spread_beta * sb * cb
+        # sum m radius^2 with radius = p sa + r cb
         self.vertical_inertia = (b.turntable_inertia_kgm2 + tilted
-                                 + np.sum(self.mass * self.radius ** 2, axis=-1))
+                                 + m.pp * sa ** 2 + 2.0 * m.pr * sa * cb + m.rr * cb ** 2)
+
+    def to_arm(self, za, xc):
+        """Arm-angle rates ``K (za, xc)`` of slider rates."""
+        return self.k_aa * za + self.k_ax * xc, self.k_ba * za + self.k_bx * xc
