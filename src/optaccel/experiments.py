@@ -503,9 +503,34 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
     -------
     GateExperiment
     """
+    params = load_parameters() if params is None else params
+    plan_ = _gate_plan(params, points, total_s, kinds, reading)
+    moves = _simulate(params, plan_.profiles, AXES, settle_s=settle_s, substeps=substeps,
+                      inertia_setting=inertia_setting)
+    return _gate_experiment(params, plan_, moves)
+
+
+@dataclass(frozen=True)
+class _GatePlan:
+    """The gate move planned, not yet simulated (:func:`gate_move`'s parts of a GateExperiment)."""
+
+    points: np.ndarray
+    joint_points: np.ndarray
+    durations_s: np.ndarray
+    via_velocities: np.ndarray
+    profiles: dict
+    reading: str
+    via_times_s: dict
+    via_speed_mm_s: dict
+    path: object
+    path_limits: object
+    path_profiles: dict
+
+
+def _gate_plan(params, points, total_s, kinds, reading):
+    """Plan every kind of the gate move (:func:`gate_move`'s arguments)."""
     if reading not in READINGS:
         raise ValueError(f"reading must be one of {READINGS}, got {reading!r}")
-    params = load_parameters() if params is None else params
     kinds = _check_kinds(kinds)
     points = np.array(params.required_points if points is None else points, dtype=float)
     if points.ndim != 2 or points.shape[1] != 4 or len(points) < 2:
@@ -516,8 +541,7 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
     joints[:, 3] = points[:, 3] - joints[:, 0]
     limits = axis_limits(params)
     if reading == "curve":
-        return _gate_curve(params, points, joints, limits, total_s, kinds, settle_s=settle_s, substeps=substeps,
-                           inertia_setting=inertia_setting)
+        return _gate_curve(params, points, joints, limits, total_s, kinds)
     durations = segment_durations(joints, limits, total_s)
     velocities = via_velocities(joints, durations)
     profiles = {}
@@ -530,12 +554,11 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
             for k in range(4))
     times = np.concatenate(([0.0], np.cumsum(durations)))
     speed = tool_speed(params, joints, velocities) * 1e3
-    return _gate_experiment(params, points, joints, durations, velocities, profiles, "segments",
-                            {kind: times for kind in kinds}, {kind: speed for kind in kinds}, None, None, {},
-                            settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+    return _GatePlan(points, joints, durations, velocities, profiles, "segments",
+                     {kind: times for kind in kinds}, {kind: speed for kind in kinds}, None, None, {})
 
 
-def _gate_curve(params, points, joints, limits, total_s, kinds, *, settle_s, substeps, inertia_setting):
+def _gate_curve(params, points, joints, limits, total_s, kinds):
     """The curve reading of :func:`gate_move`: one spline, each profile on its arc length."""
     path = spline_path(points, knots=CURVE_KNOTS)
     bounds = path_limits(params, path, limits)
@@ -545,27 +568,23 @@ def _gate_curve(params, points, joints, limits, total_s, kinds, *, settle_s, sub
                 for kind, profile in path_profiles.items()}
     times = {kind: passing_times(profile, path.point_arc_length_m) for kind, profile in path_profiles.items()}
     speed = {kind: np.abs(path_profiles[kind].sample(times[kind])[1]) * 1e3 for kind in kinds}
-    return _gate_experiment(params, points, joints, np.array([float(total_s)]), np.full_like(joints, np.nan),
-                            profiles, "curve", times, speed, path, bounds, path_profiles,
-                            settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+    return _GatePlan(points, joints, np.array([float(total_s)]), np.full_like(joints, np.nan),
+                     profiles, "curve", times, speed, path, bounds, path_profiles)
 
 
-def _gate_experiment(params, points, joints, durations, velocities, profiles, reading, via_times, via_speed,
-                     path, bounds, path_profiles, *, settle_s, substeps, inertia_setting):
-    """Simulate the gate move's profiles and collect the :class:`GateExperiment`."""
-    moves = _simulate(params, profiles, AXES, settle_s=settle_s, substeps=substeps,
-                      inertia_setting=inertia_setting)
+def _gate_experiment(params, plan_, moves):
+    """Collect the :class:`GateExperiment` of a planned gate move and its simulated moves."""
     commanded, actual, errors = {}, {}, {}
     for kind, move in moves.items():
         commanded[kind] = forward_kinematics(params, move.planned_joints)[:, :3]
         actual[kind] = forward_kinematics(params, move.actual_joints)[:, :3]
-        distance = np.linalg.norm(actual[kind][None, :, :] - points[:, None, :3], axis=-1)
+        distance = np.linalg.norm(actual[kind][None, :, :] - plan_.points[:, None, :3], axis=-1)
         errors[kind] = distance.min(axis=1) * 1e3
-    return GateExperiment(points=points, joint_points=joints, durations_s=durations,
-                          via_velocities=velocities, moves=moves, commanded_path_m=commanded,
-                          actual_path_m=actual, via_point_error_mm=errors, reading=reading,
-                          via_times_s=via_times, via_speed_mm_s=via_speed, path=path, path_limits=bounds,
-                          path_profiles=path_profiles)
+    return GateExperiment(points=plan_.points, joint_points=plan_.joint_points, durations_s=plan_.durations_s,
+                          via_velocities=plan_.via_velocities, moves=moves, commanded_path_m=commanded,
+                          actual_path_m=actual, via_point_error_mm=errors, reading=plan_.reading,
+                          via_times_s=plan_.via_times_s, via_speed_mm_s=plan_.via_speed_mm_s, path=plan_.path,
+                          path_limits=plan_.path_limits, path_profiles=plan_.path_profiles)
 
 
 #: Names that moved to other modules, where they are documented; the old names keep working.

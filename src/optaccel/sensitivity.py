@@ -29,13 +29,14 @@ from optaccel.experiments import (
     FIG8_END_POSE,
     FIG8_START_POSE,
     FIGURE_AXES,
+    GATE_DURATION_S,
     KINDS,
     SETTLE_S,
     TIE_PCT,
     _axis_profiles,
+    _gate_plan,
     _single_axis_move,
     axis_limits,
-    gate_move,
 )
 from optaccel.kinematics import inverse_kinematics
 from optaccel.parameters import AXES, assumed_parameters, load_parameters
@@ -117,14 +118,14 @@ class SensitivityStudy:
         return tuple(c for c in self.cases if c.holds is None)
 
 
-def _figure_jobs(params, settle_s, substeps, inertia_setting=1.0):
-    """Fig. 8's simulation job (for a batch) and the gate move's Figs. 10-12 peaks."""
+def _figure_jobs(params, inertia_setting=1.0):
+    """Fig. 8's and the gate move's (Figs. 10-12) simulation jobs, for one batch."""
     axis = FIGURE_AXES["fig8"]
     start, end_value, limits = _single_axis_move(params, axis, FIG8_START_POSE, FIG8_END_POSE)
-    job = (params, _axis_profiles(params, axis, start, end_value, FIG8_DURATION_S, limits), (axis,),
-           inertia_setting)
-    gate = gate_move(params, settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
-    return job, {figure: gate.peak_torque_pct(FIGURE_AXES[figure]) for figure in ("fig10", "fig11", "fig12")}
+    fig8 = (params, _axis_profiles(params, axis, start, end_value, FIG8_DURATION_S, limits), (axis,),
+            inertia_setting)
+    gate = _gate_plan(params, None, GATE_DURATION_S, KINDS, "segments")
+    return fig8, (params, gate.profiles, AXES, inertia_setting)
 
 
 def _skipped_cases(label, note):
@@ -170,32 +171,34 @@ def parameter_sensitivity(paths=None, factors=(0.5, 1.5), *, settle_s=SETTLE_S, 
     if paths is None:
         paths = [p for p in assumed_parameters() if p not in ("geometry.lb", "geometry.ld")]
         paths.append(INERTIA_SETTING)
-    variants = []                         # (label, Fig. 8 job or None, gate peaks or the reason)
+    variants = []                         # (label, the two jobs or None, the reason)
     for path in paths:
         for factor in factors:
             label = f"{path} x {factor:g}"
             try:
                 if path == INERTIA_SETTING:
-                    job, gate = _figure_jobs(load_parameters(), settle_s, substeps, factor)
+                    jobs = _figure_jobs(load_parameters(), factor)
                 else:
                     scale = {p: factor for p in _LINKED_LENGTHS.get(path, (path,))}
-                    job, gate = _figure_jobs(load_parameters(scale=scale), settle_s, substeps)
-                variants.append((label, job, gate))
+                    jobs = _figure_jobs(load_parameters(scale=scale))
+                variants.append((label, jobs, None))
             except (ValueError, InfeasibleError) as error:
                 variants.append((label, None, str(error)))
             if progress is not None:
                 progress()
-    # every variant's Fig. 8 in one batch
-    jobs = [job for _, job, _ in variants if job is not None]
-    fig8 = iter(_simulate_jobs(jobs, settle_s=settle_s, substeps=substeps, histories=False))
+    # every variant's Fig. 8 and gate move in one batch (jobs of one width share a batch)
+    jobs = [job for _, pair, _ in variants if pair is not None for job in pair]
+    peaks = iter(_simulate_jobs(jobs, settle_s=settle_s, substeps=substeps, histories=False))
     cases = []
-    for label, job, gate in variants:
-        if job is None:
-            cases.extend(_skipped_cases(label, gate))
+    for label, pair, reason in variants:
+        if pair is None:
+            cases.extend(_skipped_cases(label, reason))
             continue
-        axis = FIGURE_AXES["fig8"]
-        cases.append(SensitivityCase(label, "fig8", axis, {kind: peaks[axis] for kind, peaks in next(fig8).items()}))
-        cases.extend(SensitivityCase(label, figure, FIGURE_AXES[figure], gate[figure]) for figure in gate)
+        fig8, gate = next(peaks), next(peaks)
+        for figure, axis in FIGURE_AXES.items():
+            source = fig8 if figure == "fig8" else gate
+            peak = {kind: by_axis[axis] for kind, by_axis in source.items()}
+            cases.append(SensitivityCase(label, figure, axis, peak))
     return SensitivityStudy(tuple(cases))
 
 

@@ -113,36 +113,48 @@ def _simulate_jobs(jobs, *, settle_s, substeps, histories=True):
         One result per job, in order.  Each job keeps its own time base:
         its move and ``settle_s`` after it, whatever the batch's longest.
     """
-    planned = [_planned_job(*job, settle_s=settle_s, substeps=substeps) for job in jobs]
+    samples = [_job_samples(job[0], job[1], settle_s=settle_s, substeps=substeps) for job in jobs]
     results = [None] * len(jobs)
+
+    def run(batch):
+        # each batch's plans are made just before it runs, so that memory holds one batch's
+        planned = {i: _planned_job(*jobs[i], settle_s=settle_s, substeps=substeps) for i in batch}
+        _run_batch(jobs, planned, batch, results, substeps=substeps, histories=histories)
+
     # a batch holds jobs that simulate the same number of axes, up to JOB_BATCH_SAMPLES
+    # (four times that without the histories, which hold most of the memory)
+    budget = JOB_BATCH_SAMPLES if histories else 4 * JOB_BATCH_SAMPLES
     by_width = {}
     for index, job in enumerate(jobs):
         by_width.setdefault(len(job[2]), []).append(index)
     for width, indices in by_width.items():
         # longest first, and a new batch before padding would simulate over 1.5 x the jobs' own samples
-        indices = sorted(indices, key=lambda i: -planned[i]["samples"])
+        indices = sorted(indices, key=lambda i: -samples[i])
         batch, rows, size = [], 0, 0
         for index in indices:
-            count = width * len(planned[index]["kinds"])
-            own = count * planned[index]["samples"]
-            longest = planned[batch[0]]["samples"] if batch else planned[index]["samples"]
-            if batch and (longest * (rows + count) > 1.5 * (size + own)
-                          or longest * (rows + count) > JOB_BATCH_SAMPLES):
-                _run_batch(jobs, planned, batch, results, substeps=substeps, histories=histories)
+            count = width * len(jobs[index][1])
+            own = count * samples[index]
+            longest = samples[batch[0]] if batch else samples[index]
+            if batch and (longest * (rows + count) > 1.5 * (size + own) or longest * (rows + count) > budget):
+                run(batch)
                 batch, rows, size = [], 0, 0
             batch.append(index)
             rows, size = rows + count, size + own
-        _run_batch(jobs, planned, batch, results, substeps=substeps, histories=histories)
+        run(batch)
     return results
+
+
+def _job_samples(params, profiles_by_kind, *, settle_s, substeps):
+    """Number of samples of a job's time grid (``_planned_job``)."""
+    duration = max(p.duration for profiles in profiles_by_kind.values() for p in profiles)
+    return math.ceil((duration + settle_s) / params.controller_period_s - 1e-9) * substeps + 1
 
 
 def _planned_job(params, profiles_by_kind, axes, inertia_setting, *, settle_s, substeps):
     """Plans, motor commands and loads of one job on its own time grid."""
     period = params.controller_period_s
-    duration = max(p.duration for profiles in profiles_by_kind.values() for p in profiles)
-    periods = math.ceil((duration + settle_s) / period - 1e-9)
-    time = np.arange(periods * substeps + 1) * (period / substeps)
+    time = np.arange(_job_samples(params, profiles_by_kind, settle_s=settle_s, substeps=substeps)) * (
+        period / substeps)
     columns = [AXES.index(a) for a in axes]
     tunings = drive_tunings(params, inertia_setting=inertia_setting)
     kinds = tuple(profiles_by_kind)
@@ -172,9 +184,10 @@ def _run_batch(jobs, planned, batch, results, *, substeps, histories):
     samples = max(planned[i]["samples"] for i in batch)
     periods = {planned[i]["period"] for i in batch}
     if len(periods) != 1:
-        # jobs of different controller periods cannot share a grid: one batch each
-        for i in batch:
-            _run_batch(jobs, planned, [i], results, substeps=substeps, histories=histories)
+        # jobs of different controller periods cannot share a grid: one batch per period
+        for period in sorted(periods):
+            _run_batch(jobs, planned, [i for i in batch if planned[i]["period"] == period], results,
+                       substeps=substeps, histories=histories)
         return
     rows = [(i, kind_index) for i in batch for kind_index in range(len(planned[i]["kinds"]))]
 
