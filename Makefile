@@ -26,14 +26,15 @@ $(STAMP): requirements.lock pyproject.toml
 	@touch $(STAMP)
 
 # A clean build each time: every notebook runs, no stale page survives. The notebooks run first,
-# as many at a time as there are cores (jupyter-cache), into a cache made fresh for this build;
-# Sphinx then takes their outputs. 43_speed is left to the build itself, which runs it alone,
-# so that its timings see a quiet machine.
+# as many at a time as there are cores, the long ones first (LONG_NOTEBOOKS), into a jupyter-cache
+# made fresh for this build; Sphinx then takes their outputs. 43_speed is left to the build itself,
+# which runs it alone, so that its timings see a quiet machine.
 CACHE := _build/.jupyter_cache
+LONG_NOTEBOOKS := 34_sensitivity 36_protocol report 33_gate_move errata concordance
 book: $(STAMP)
 	rm -rf _build/html _build/.doctrees _build/jupyter_execute $(CACHE)
-	yes | $(BIN)/jcache notebook -p $(CACHE) add $$(ls notebooks/*.ipynb | grep -v 43_speed) >/dev/null
-	$(BIN)/jcache project -p $(CACHE) execute --executor local-parallel --timeout 300 --verbosity WARNING
+	$(BIN)/python tools/execute_notebooks.py --cache $(CACHE) --timeout 300 \
+	  $(LONG_NOTEBOOKS:%=notebooks/%.ipynb) $$(ls notebooks/*.ipynb | grep -v 43_speed)
 	$(BIN)/jupyter-book build . -W -n --keep-going
 
 test: $(STAMP)
@@ -52,7 +53,7 @@ notebooks: $(STAMP)
 
 # The lint gate: pyflakes, pycodestyle, import order and bugbear over code, tests and notebooks.
 lint: $(STAMP)
-	$(BIN)/ruff check src tests benchmarks book/_ext notebooks
+	$(BIN)/ruff check src tests benchmarks book/_ext notebooks tools
 
 # JupyterLab on the notebooks folder, with the project's kernel; rerun a chapter from there.
 lab: $(STAMP)
