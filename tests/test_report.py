@@ -29,17 +29,53 @@ def test_least_acceleration_status(excess, below, status):
     assert f"on {len(excess)} random moves ({below} below)" in claim.result
 
 
-@pytest.mark.parametrize("correct, feasible, optimal, status", [
-    (608204, 608204, True, "reproduced (computation)"),
-    (147301, 608204, True, "corrected"),
-    (147301, 608204, False, "not reproduced"),
+def setting_counts(correct_own, feasible_own, correct_other, feasible_other):
+    """Made-up counts by setting: the paper's own setting, and v0 != vf; the others empty."""
+    rows = []
+    for name in paper.STUDY_SETTINGS:
+        correct, feasible = ((correct_own, feasible_own) if name == paper.STUDY_SETTINGS[0] else
+                             (correct_other, feasible_other) if name == paper.STUDY_SETTINGS[4] else (0, 0))
+        missed = feasible - correct
+        rows.append(paper.SettingCount(
+            name, 2 * feasible, feasible, correct, correct,
+            (("other branch", missed), ("feasible missed", missed)),
+            (("other branch", (("Case B chosen, the triangle is within vmax", missed),) if missed else ()),
+             ("feasible missed", (("eq. 15, accelerate-first triangle", missed),) if missed else ()))))
+    return SimpleNamespace(n=1_000_000, printed_correct=correct_own + correct_other,
+                           feasible=feasible_own + feasible_other, by_setting=tuple(rows))
+
+
+def book_move(setting, correct):
+    """A made-up row of optaccel.paper.book_moves_as_printed: only what the claim reads."""
+    return SimpleNamespace(setting=setting, corrected_case="triangle", correct=correct)
+
+
+@pytest.mark.parametrize("counts, book, optimal, status, note", [
+    ((300, 300, 400, 400), [True, True], True, "reproduced (computation)", "Correct on every move"),
+    ((300, 300, 400, 400), [True, False], True, "corrected", "Exact in the paper's own setting, wrong only"),
+    ((300, 300, 100, 400), None, True, "corrected", "Exact in the paper's own setting, wrong only"),
+    ((300, 300, 100, 400), [False, True], True, "corrected", "Wrong in the paper's own setting too: 0 of the "
+                                                             "book's 1 moves in it correct."),
+    ((100, 300, 100, 400), None, True, "corrected",
+     "Wrong in the paper's own setting too: other branch 200 (Case B chosen, the triangle is within vmax); "
+     "feasible missed 200 (eq. 15, accelerate-first triangle)."),
+    ((100, 300, 100, 400), None, False, "not reproduced", "Wrong in the paper's own setting too"),
 ])
-def test_printed_procedure_status(correct, feasible, optimal, status):
-    """Check claim 2: corrected when the printed procedure fails and the corrected planner is optimal."""
-    study = SimpleNamespace(n=1_000_000, printed_correct=correct, feasible=feasible)
-    claim = report.printed_procedure_claim(study, optimal)
-    assert claim.status == status, (correct, feasible, optimal)
-    assert f"{correct} of the {feasible} that have one ({correct / feasible:.1%})" in claim.result
+def test_printed_procedure_status(counts, book, optimal, status, note):
+    """Check claim 2: corrected when the printed procedure fails anywhere; the note on the paper's setting."""
+    study = setting_counts(*counts)
+    book_moves = None if book is None else [book_move(paper.STUDY_SETTINGS[0], book[0]),
+                                            book_move(paper.STUDY_SETTINGS[2], book[1])]
+    claim = report.printed_procedure_claim(study, optimal, book_moves)
+    assert claim.status == status, (counts, book, optimal)
+    assert claim.note.startswith(note), claim.note
+    correct, feasible = study.printed_correct, study.feasible
+    assert f"{correct} of the {feasible} that have one ({correct / feasible:.1%}): {counts[0]} of {counts[1]} " \
+           f"from rest to rest with positive displacement (the paper's setting)" in claim.result
+    assert f"{counts[2]} of {counts[3]} with non-zero boundary velocities" in claim.result
+    assert ("on the book's own moves" in claim.result) == (book is not None)
+    if book is not None:
+        assert f"on the book's own moves (Fig. 8, the gate segments) {sum(book)} of 2." in claim.result
 
 
 @pytest.mark.parametrize("verdicts, status", [
@@ -147,5 +183,10 @@ def test_report_numbers_come_from_the_studies(claims, params):
     study = paper.compare_with_corrected()
     assert f"On {study.n} random moves it returns a correct profile for {study.printed_correct} of the " \
            f"{study.feasible}" in claims[1].result
+    own = study.by_setting[0]
+    assert f"{own.printed_correct} of {own.feasible} from rest to rest with positive displacement" in claims[1].result
+    book = paper.book_moves_as_printed(params)
+    assert f"on the book's own moves (Fig. 8, the gate segments) {sum(m.correct for m in book)} of {len(book)}." \
+        in claims[1].result
     peaks = experiments.single_axis(params).peak_torque_pct()
     assert claims[4].result == "Simulated peaks: " + ", ".join(f"{k} {v:.1f} %" for k, v in peaks.items()) + "."

@@ -510,29 +510,44 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
     points = np.array(params.required_points if points is None else points, dtype=float)
     if points.ndim != 2 or points.shape[1] != 4 or len(points) < 2:
         raise ValueError(f"points must have shape (p, 4) with p >= 2, got {points.shape}")
-    joints = inverse_kinematics(params, points)
-    # the waist takes the short way between points (atan2 wraps at pi)
-    joints[:, 0] = np.unwrap(joints[:, 0])
-    joints[:, 3] = points[:, 3] - joints[:, 0]
+    joints = _gate_joints(params, points)
     limits = axis_limits(params)
     if reading == "curve":
         return _gate_curve(params, points, joints, limits, total_s, kinds, settle_s=settle_s, substeps=substeps,
                            inertia_setting=inertia_setting)
-    durations = segment_durations(joints, limits, total_s)
-    velocities = via_velocities(joints, durations)
-    profiles = {}
-    for kind in kinds:
-        profiles[kind] = tuple(
-            SegmentedProfile(tuple(
-                plan_profile(kind, joints[i, k], joints[i + 1, k], durations[i], limits[k],
-                             v0=velocities[i, k], vf=velocities[i + 1, k])
-                for i in range(len(durations))))
-            for k in range(4))
+    durations, velocities, segments = _segment_moves(joints, limits, total_s)
+    profiles = {kind: tuple(SegmentedProfile(tuple(plan_profile(kind, limits=limits[k], **segment[k])
+                                                   for segment in segments))
+                            for k in range(4))
+                for kind in kinds}
     times = np.concatenate(([0.0], np.cumsum(durations)))
     speed = tool_speed(params, joints, velocities) * 1e3
     return _gate_experiment(params, points, joints, durations, velocities, profiles, "segments",
                             {kind: times for kind in kinds}, {kind: speed for kind in kinds}, None, None, {},
                             settle_s=settle_s, substeps=substeps, inertia_setting=inertia_setting)
+
+
+def _gate_joints(params, points):
+    """Joint positions of the gate move's tool poses ``points``, shape (p, 4)."""
+    joints = inverse_kinematics(params, points)
+    # the waist takes the short way between points (atan2 wraps at pi)
+    joints[:, 0] = np.unwrap(joints[:, 0])
+    joints[:, 3] = points[:, 3] - joints[:, 0]
+    return joints
+
+
+def _segment_moves(joints, limits, total_s):
+    """Durations, via velocities and the joint moves of the segment reading.
+
+    The moves are one list per segment of one dict per joint, the keyword
+    arguments ``theta0, thetaf, tf, v0, vf`` of :func:`plan_profile`.
+    """
+    durations = segment_durations(joints, limits, total_s)
+    velocities = via_velocities(joints, durations)
+    segments = [[dict(theta0=joints[i, k], thetaf=joints[i + 1, k], tf=durations[i], v0=velocities[i, k],
+                      vf=velocities[i + 1, k]) for k in range(joints.shape[1])]
+                for i in range(len(durations))]
+    return durations, velocities, segments
 
 
 def _gate_curve(params, points, joints, limits, total_s, kinds, *, settle_s, substeps, inertia_setting):

@@ -44,7 +44,8 @@ from optaccel.profiles import TProfile, _end_state
 
 __all__ = ["PrintedResult", "plan_as_printed", "PrintedBatch", "plan_as_printed_batch",
            "PRINTED_REASONS", "STUDY_GROUPS", "STUDY_RTOL", "study_moves", "FailureKind",
-           "PrintedStudy", "compare_with_corrected"]
+           "STUDY_SETTINGS", "SettingCount", "PrintedStudy", "compare_with_corrected", "BookMove",
+           "book_moves_as_printed"]
 
 
 @dataclass(frozen=True)
@@ -293,6 +294,14 @@ def _printed_batch(theta0, thetaf, tf, vmax, amax, v0, vf):
 #: Groups of :func:`study_moves` by boundary velocities.
 STUDY_GROUPS = ("rest to rest", "equal boundary velocities", "different boundary velocities")
 
+#: Settings of a move by its boundary conditions (:attr:`PrintedStudy.by_setting`,
+#: :attr:`BookMove.setting`): from rest to rest by the sign of the displacement
+#: -- a positive one is the paper's own setting -- else the last two groups of
+#: :data:`STUDY_GROUPS` (``v0 = vf`` not both zero, and ``v0 != vf``).
+STUDY_SETTINGS = ("rest to rest, positive displacement", "rest to rest, negative displacement",
+                  "rest to rest, no displacement", "equal boundary velocities",
+                  "different boundary velocities")
+
 #: Relative tolerance of the study's checks (limits and end state).
 STUDY_RTOL = 1e-9
 
@@ -387,6 +396,44 @@ class FailureKind:
 
 
 @dataclass(frozen=True)
+class SettingCount:
+    """The study's counts for the moves of one setting.
+
+    Attributes
+    ----------
+    setting : str
+        One of :data:`STUDY_SETTINGS`.
+    moves : int
+        Moves in this setting.
+    feasible : int
+        Of them, the moves that :func:`optaccel.plan` solves.
+    printed_profiles : int
+        The moves where the printed procedure returns a profile.
+    printed_correct : int
+        The moves where that profile is correct (as
+        :attr:`PrintedStudy.printed_correct`).
+    failures : tuple of (str, int)
+        Moves failing in each kind (a) to (e), by :attr:`FailureKind.name`.
+    breakdown : tuple of (str, tuple of (str, int))
+        By kind name, the steps of :attr:`FailureKind.breakdown` that make
+        its failures in this setting (those with none left out).
+    """
+
+    setting: str
+    moves: int
+    feasible: int
+    printed_profiles: int
+    printed_correct: int
+    failures: tuple
+    breakdown: tuple
+
+    @property
+    def exact(self):
+        """True when the printed procedure is correct on every feasible move."""
+        return self.printed_correct == self.feasible
+
+
+@dataclass(frozen=True)
 class PrintedStudy:
     """Result of :func:`compare_with_corrected`.
 
@@ -409,6 +456,9 @@ class PrintedStudy:
         Moves with at least one failure.
     kinds : tuple of FailureKind
         The kinds (a) to (e).
+    by_setting : tuple of SettingCount
+        The same counts for the moves of each setting of
+        :data:`STUDY_SETTINGS`, in its order; they add up to the totals.
     """
 
     n: int
@@ -420,6 +470,7 @@ class PrintedStudy:
     printed_correct: int
     any_failure: int
     kinds: tuple
+    by_setting: tuple
 
     @property
     def fractions(self):
@@ -494,81 +545,232 @@ def compare_with_corrected(n=1_000_000, seed=31415):
     if n < 1:
         raise ValueError(f"n must be >= 1, got {n!r}")
     moves, group = study_moves(np.random.default_rng(seed), n)
+    setting = _setting_index(moves["theta0"], moves["thetaf"], moves["v0"], moves["vf"])
     names = tuple(_CAUSES)
-    fails = {name: np.zeros(n, dtype=bool) for name in names}
-    feasible = np.zeros(n, dtype=bool)
-    has_profile = np.zeros(n, dtype=bool)
-    equation = np.zeros(n, dtype=np.int8)
-    reason = np.zeros(n, dtype=np.int8)
-    case_a = np.zeros(n, dtype=bool)
-    decelerate_first = np.zeros(n, dtype=bool)
-    triangle = np.zeros(n, dtype=bool)
+    # counts by setting: the moves, feasible, printed profiles, correct ones, feasible with a profile
+    totals = np.zeros((5, len(STUDY_SETTINGS)), dtype=np.int64)
+    by_setting = np.zeros((len(names), len(STUDY_SETTINGS)), dtype=np.int64)
+    by_group = np.zeros((len(names), len(STUDY_GROUPS)), dtype=np.int64)
+    steps = {name: {} for name in names}
+    any_failure = 0
     for start in range(0, n, _STUDY_CHUNK):
         part = slice(start, min(n, start + _STUDY_CHUNK))
         move = {k: v[part] for k, v in moves.items()}
-        printed_case_a, printed_equation, printed_reason, *printed = _printed_batch(**move)
-        printed_t1, printed_t2, printed_a, printed_vc = printed
-        corrected = plan_batch(**move)
-        ok, shown = corrected.feasible, printed_reason == 0
-        feasible[part], has_profile[part] = ok, shown
-        equation[part], reason[part], case_a[part] = printed_equation, printed_reason, printed_case_a
-        decelerate_first[part] = corrected.a < 0
-        triangle[part] = ok & (corrected.case == "triangle")
-        with np.errstate(invalid="ignore"):
-            fails["other branch"][part] = ok & (printed_case_a != triangle[part])
-            fails["limit broken"][part] = shown & (
-                (np.abs(printed_vc) > move["vmax"] * (1 + STUDY_RTOL))
-                | (np.abs(printed_a) > move["amax"] * (1 + STUDY_RTOL)))
-            theta_end, v_end, _ = _end_state(move["theta0"], move["v0"], move["tf"],
-                                             printed_t1, printed_t2, printed_a)
-            scale = np.abs(move["theta0"]) + np.abs(move["thetaf"]) + move["vmax"] * move["tf"]
-            fails["boundary broken"][part] = shown & (
-                (np.abs(theta_end - move["thetaf"]) > STUDY_RTOL * scale)
-                | (np.abs(v_end - move["vf"]) > STUDY_RTOL * move["vmax"]))
-            fails["feasible missed"][part] = ok & ~shown
-            fails["larger acceleration"][part] = ok & shown & (
-                np.abs(printed_a) > np.abs(corrected.a) * (1 + STUDY_RTOL))
+        ok, shown, fails, where = _classify(move, _printed_batch(**move), plan_batch(**move))
+        failed = np.logical_or.reduce([fails[name] for name in names])
+        any_failure += int(failed.sum())
+        for row, mask in enumerate((np.ones_like(ok), ok, shown, ok & shown & ~failed, ok & shown)):
+            totals[row] += np.bincount(setting[part][mask], minlength=len(STUDY_SETTINGS))
+        for i, name in enumerate(names):
+            mask = fails[name]
+            by_setting[i] += np.bincount(setting[part][mask], minlength=len(STUDY_SETTINGS))
+            by_group[i] += np.bincount(group[part][mask], minlength=len(STUDY_GROUPS))
+            for label, step in where[name]:
+                steps[name][label] = steps[name].get(label, 0) + np.bincount(
+                    setting[part][mask & step], minlength=len(STUDY_SETTINGS))
+    _, feasible, printed_profiles, correct, both = (int(x) for x in totals.sum(axis=1))
     # where each kind can occur
-    eligible = {"other branch": feasible, "limit broken": has_profile,
-                "boundary broken": has_profile, "feasible missed": feasible,
-                "larger acceleration": feasible & has_profile}
-    eligible = {name: int(where.sum()) for name, where in eligible.items()}
+    eligible = {"other branch": feasible, "limit broken": printed_profiles, "boundary broken": printed_profiles,
+                "feasible missed": feasible, "larger acceleration": both}
+    kinds = []
+    for i, (label, name) in enumerate(zip("abcde", names, strict=True)):
+        count = int(by_setting[i].sum())
+        breakdown = tuple((step, int(c.sum())) for step, c in steps[name].items()
+                          if c.sum() or name != "feasible missed")
+        kinds.append(FailureKind(label, name, _CAUSES[name], count, eligible[name], count / n,
+                                 count / eligible[name] if eligible[name] else 0.0, breakdown,
+                                 tuple(zip(STUDY_GROUPS, (int(c) for c in by_group[i]), strict=True))))
+    settings = tuple(
+        SettingCount(name, *(int(x) for x in totals[:4, j]),
+                     tuple(zip(names, (int(c) for c in by_setting[:, j]), strict=True)),
+                     tuple((kind, tuple((step, int(c[j])) for step, c in steps[kind].items() if c[j]))
+                           for kind in names))
+        for j, name in enumerate(STUDY_SETTINGS))
+    group_sizes = tuple(zip(STUDY_GROUPS, (int(c) for c in np.bincount(group, minlength=len(STUDY_GROUPS))),
+                            strict=True))
+    return PrintedStudy(n, seed, "optaccel.paper.study_moves", group_sizes, feasible, printed_profiles, correct,
+                        any_failure, tuple(kinds), settings)
 
-    def split(mask, parts):
-        return tuple((label, int((mask & where).sum())) for label, where in parts)
 
+def _setting_index(theta0, thetaf, v0, vf):
+    """Index into :data:`STUDY_SETTINGS` of each move (arrays broadcast)."""
+    distance = np.subtract(thetaf, theta0)
+    rest = (np.asarray(v0) == 0) & (np.asarray(vf) == 0)
+    return np.select([rest & (distance > 0), rest & (distance < 0), rest, np.asarray(v0) == vf],
+                     [0, 1, 2, 3], 4)
+
+
+def _classify(move, printed, corrected):
+    """The failure kinds of :func:`compare_with_corrected`, move by move.
+
+    ``move`` holds the arrays of the moves, ``printed`` is what
+    :func:`_printed_batch` returns for them and ``corrected`` their
+    :class:`optaccel.planner.BatchPlan`.  Returns the masks ``feasible``
+    (``plan`` solves) and ``shown`` (a printed profile), the failure masks
+    by kind name, and by kind name the steps of the procedure behind them
+    as ``(label, mask)`` pairs (each failing move in exactly one step).
+    """
+    case_a, equation, reason, t1, t2, a, vc = printed
+    feasible, shown = corrected.feasible, reason == 0
+    triangle = feasible & (corrected.case == "triangle")
+    with np.errstate(invalid="ignore"):
+        theta_end, v_end, _ = _end_state(move["theta0"], move["v0"], move["tf"], t1, t2, a)
+        scale = np.abs(move["theta0"]) + np.abs(move["thetaf"]) + move["vmax"] * move["tf"]
+        fails = {
+            "other branch": feasible & (case_a != triangle),
+            "limit broken": shown & ((np.abs(vc) > move["vmax"] * (1 + STUDY_RTOL))
+                                     | (np.abs(a) > move["amax"] * (1 + STUDY_RTOL))),
+            "boundary broken": shown & ((np.abs(theta_end - move["thetaf"]) > STUDY_RTOL * scale)
+                                        | (np.abs(v_end - move["vf"]) > STUDY_RTOL * move["vmax"])),
+            "feasible missed": feasible & ~shown,
+            "larger acceleration": feasible & shown & (np.abs(a) > np.abs(corrected.a) * (1 + STUDY_RTOL)),
+        }
+        decelerate, accelerate = corrected.a < 0, corrected.a > 0
     by_equation = [(f"eq. {e}", equation == e) for e in (11, 13, 15)]
-    breakdowns = {
+    eq15 = equation == 15
+    steps = {
         "other branch": [("Case B chosen, the triangle is within vmax", ~case_a),
                          ("Case A chosen, the triangle passes vmax", case_a)],
         "limit broken": by_equation,
         "boundary broken": by_equation,
         "feasible missed": [
-            ("eq. 15, decelerate-first move", (equation == 15) & decelerate_first),
-            ("eq. 15, accelerate-first triangle", (equation == 15) & ~decelerate_first & triangle),
-            ("eq. 15, accelerate-first cruise", (equation == 15) & ~decelerate_first & ~triangle),
+            ("eq. 15, decelerate-first move", eq15 & decelerate),
+            ("eq. 15, move without acceleration (a = 0)", eq15 & ~decelerate & ~accelerate),
+            ("eq. 15, accelerate-first triangle", eq15 & accelerate & triangle),
+            ("eq. 15, accelerate-first cruise", eq15 & accelerate & ~triangle),
         ] + [(_reason_label(e, r), (equation == e) & (reason == r))
              for e in (11, 13) for r in range(1, len(PRINTED_REASONS))],
         "larger acceleration": by_equation,
     }
-    groups = [(label, group == i) for i, label in enumerate(STUDY_GROUPS)]
-    kinds = []
-    for label, name in zip("abcde", names, strict=True):
-        mask = fails[name]
-        count = int(mask.sum())
-        breakdown = tuple(item for item in split(mask, breakdowns[name])
-                          if item[1] or name != "feasible missed")
-        kinds.append(FailureKind(label, name, _CAUSES[name], count, eligible[name], count / n,
-                                 count / eligible[name] if eligible[name] else 0.0,
-                                 breakdown, split(mask, groups)))
-    failed = np.logical_or.reduce([fails[name] for name in names])
-    correct = feasible & has_profile & ~failed
-    return PrintedStudy(n, seed, "optaccel.paper.study_moves", split(np.ones(n, bool), groups),
-                        int(feasible.sum()), int(has_profile.sum()), int(correct.sum()),
-                        int(failed.sum()), tuple(kinds))
+    return feasible, shown, fails, steps
 
 
 def _reason_label(equation, reason):
     text = PRINTED_REASONS[reason]
     return text if text.startswith(f"eq. {equation}") else f"eq. {equation}: {text}"
 
+
+
+@dataclass(frozen=True)
+class BookMove:
+    """The printed procedure on one joint move of the book's experiments.
+
+    Attributes
+    ----------
+    label : str
+        ``"Fig. 8 horizontal"`` or ``"gate segment <i> <axis>"`` (``i``
+        from 1).
+    theta0, thetaf, tf, vmax, amax, v0, vf : float
+        The move, as the experiment plans it (rad or m, s).
+    setting : str
+        One of :data:`STUDY_SETTINGS`.
+    corrected_case : str
+        :attr:`optaccel.planner.BatchPlan.case` of the move.
+    corrected_a : float
+        ``|a|`` of :func:`optaccel.plan`; NaN where it has no profile.
+    printed : PrintedResult
+        :func:`plan_as_printed` on the move.
+    failures : tuple of (str, str)
+        The failure kinds of :func:`compare_with_corrected` the move shows,
+        each as ``"(label) name"`` and the step of the procedure behind it
+        (a label of :attr:`FailureKind.breakdown`).
+    correct : bool
+        Whether the printed procedure gets the move right, as counted in
+        :attr:`PrintedStudy.printed_correct`.
+    why : str
+        One line: the setting, then ``printed = corrected`` or the failures.
+    """
+
+    label: str
+    theta0: float
+    thetaf: float
+    tf: float
+    vmax: float
+    amax: float
+    v0: float
+    vf: float
+    setting: str
+    corrected_case: str
+    corrected_a: float
+    printed: PrintedResult
+    failures: tuple
+    correct: bool
+    why: str
+
+    @property
+    def move(self):
+        """The move as keyword arguments of :func:`plan_as_printed`."""
+        return dict(theta0=self.theta0, thetaf=self.thetaf, tf=self.tf, vmax=self.vmax, amax=self.amax,
+                    v0=self.v0, vf=self.vf)
+
+
+def book_moves_as_printed(params=None):
+    """The printed procedure on the joint moves of Fig. 8 and the gate move.
+
+    The moves are those :func:`optaccel.experiments.single_axis` (Fig. 8,
+    the moving axis) and :func:`optaccel.experiments.gate_move` (every axis
+    of every segment, with its via velocities) plan with
+    :func:`optaccel.plan`; each is classified by the rules of
+    :func:`compare_with_corrected`.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`.
+
+    Returns
+    -------
+    tuple of BookMove
+        Fig. 8's move, then the gate move's by segment and axis
+        (:data:`optaccel.parameters.AXES`).
+    """
+    # imported here: the experiments pull in the simulation, which plain planning does not need
+    from optaccel import experiments
+    from optaccel.parameters import AXES, load_parameters
+
+    params = load_parameters() if params is None else params
+    axis = experiments.FIGURE_AXES["fig8"]
+    start, end_value, limits = experiments._single_axis_move(params, axis, experiments.FIG8_START_POSE,
+                                                             experiments.FIG8_END_POSE)
+    labels = [f"Fig. 8 {axis}"]
+    moves = [dict(theta0=start[AXES.index(axis)], thetaf=end_value, tf=experiments.FIG8_DURATION_S,
+                  vmax=limits.vmax, amax=limits.amax, v0=0.0, vf=0.0)]
+    limits = experiments.axis_limits(params)
+    joints = experiments._gate_joints(params, np.array(params.required_points, dtype=float))
+    _, _, segments = experiments._segment_moves(joints, limits, experiments.GATE_DURATION_S)
+    for i, segment in enumerate(segments, start=1):
+        for axis, move, limit in zip(AXES, segment, limits, strict=True):
+            labels.append(f"gate segment {i} {axis}")
+            moves.append(dict(move, vmax=limit.vmax, amax=limit.amax))
+    return _book_rows(labels, moves)
+
+
+def _book_rows(labels, moves):
+    """The :class:`BookMove` of each move (dicts of ``theta0 ... vf``), labelled."""
+    moves = [{key: float(move[key]) for key in ("theta0", "thetaf", "tf", "vmax", "amax", "v0", "vf")}
+             for move in moves]
+    arrays = {key: np.array([move[key] for move in moves]) for key in moves[0]}
+    corrected = plan_batch(**arrays)
+    feasible, shown, fails, steps = _classify(arrays, _printed_batch(**arrays), corrected)
+    setting = _setting_index(arrays["theta0"], arrays["thetaf"], arrays["v0"], arrays["vf"])
+    rows = []
+    for j, (label, move) in enumerate(zip(labels, moves, strict=True)):
+        found = tuple((f"({kind}) {name}", next(step for step, where in steps[name] if where[j]))
+                      for kind, name in zip("abcde", _CAUSES, strict=True) if fails[name][j])
+        correct = bool(feasible[j] and shown[j]) and not found
+        rows.append(BookMove(label, **move, setting=STUDY_SETTINGS[setting[j]],
+                             corrected_case=str(corrected.case[j]), corrected_a=float(abs(corrected.a[j])),
+                             printed=plan_as_printed(**move), failures=found, correct=correct,
+                             why=_why(STUDY_SETTINGS[setting[j]], correct, shown[j], found)))
+    return tuple(rows)
+
+
+def _why(setting, correct, shown, found):
+    """The one-line reason of :attr:`BookMove.why`."""
+    if correct:
+        return f"{setting}: printed = corrected"
+    if found:
+        return f"{setting}: " + "; ".join(f"{kind}: {step}" for kind, step in found)
+    if shown:
+        return f"{setting}: plan finds no profile, the printed one passes every check"
+    return f"{setting}: no profile exists, and the printed procedure returns none"

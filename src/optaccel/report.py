@@ -121,7 +121,8 @@ def claims(params=None):
     study = protocol.protocol_study(params)
     return (
         least,
-        printed_procedure_claim(paper.compare_with_corrected(), least.status != "not reproduced"),
+        printed_procedure_claim(paper.compare_with_corrected(), least.status != "not reproduced",
+                                paper.book_moves_as_printed(params)),
         arm_geometry_claim(verdicts["2"], verdicts["3"]),
         dynamics_claim(verdicts["4"], float(share[worst]), AXES[worst]),
         single_axis_claim(single.peak_torque_pct()),
@@ -156,7 +157,7 @@ def least_acceleration_claim(excess, below):
         "Holds for every shape once the corrected planner is used.")
 
 
-def printed_procedure_claim(study, corrected_is_optimal):
+def printed_procedure_claim(study, corrected_is_optimal, book_moves=None):
     """Claim 2 (Sec. 2): the procedure as printed.
 
     Parameters
@@ -165,27 +166,58 @@ def printed_procedure_claim(study, corrected_is_optimal):
         :func:`optaccel.paper.compare_with_corrected`.
     corrected_is_optimal : bool
         Whether the corrected planner passed the check of claim 1.
+    book_moves : sequence of BookMove, optional
+        :func:`optaccel.paper.book_moves_as_printed`; left out of the
+        result (and of the status) when None.
 
     Returns
     -------
     Claim
         ``"reproduced (computation)"`` when the printed procedure is
-        correct on every move that has a profile; ``"corrected"`` when it
-        is not but the corrected planner is optimal; else ``"not
-        reproduced"``.
+        correct on every move that has a profile, random or the book's;
+        ``"corrected"`` when it is not but the corrected planner is
+        optimal; else ``"not reproduced"``.  The note says whether it is
+        exact in the paper's own setting (rest to rest, positive
+        displacement, :data:`optaccel.paper.STUDY_SETTINGS`) and, if not,
+        which failures it has there.
     """
-    if study.printed_correct == study.feasible:
+    book_moves = () if book_moves is None else tuple(book_moves)
+    planned = [move for move in book_moves if move.corrected_case in ("triangle", "trapezoid")]
+    book_correct = sum(move.correct for move in planned)
+    if study.printed_correct == study.feasible and book_correct == len(planned):
         status = "reproduced (computation)"
     else:
         status = "corrected" if corrected_is_optimal else "not reproduced"
+    setting = dict((row.setting, row) for row in study.by_setting)
+    own, negative, still = (setting[name] for name in paper.STUDY_SETTINGS[:3])
+    moving = [setting[name] for name in paper.STUDY_SETTINGS[3:]]
+    result = (f"On {study.n} random moves it returns a correct profile for {study.printed_correct} of the "
+              f"{study.feasible} that have one ({study.printed_correct / study.feasible:.1%}): "
+              f"{own.printed_correct} of {own.feasible} from rest to rest with positive displacement "
+              f"(the paper's setting), {negative.printed_correct} of {negative.feasible} with negative "
+              + (f"and {still.printed_correct} of {still.feasible} with no " if still.feasible else "")
+              + f"displacement, {sum(r.printed_correct for r in moving)} of {sum(r.feasible for r in moving)} "
+              "with non-zero boundary velocities")
+    if book_moves:
+        result += f"; on the book's own moves (Fig. 8, the gate segments) {book_correct} of {len(planned)}"
+    causes = ("Eq. 13's denominator is misprinted, the branch rule is not the exact condition, and Case B "
+              "only cruises at +vmax; see the errata and chapter 5.")
+    own_book = [move for move in planned if move.setting == own.setting]
+    own_book_correct = sum(move.correct for move in own_book)
+    if status == "reproduced (computation)":
+        note = "Correct on every move that has a profile."
+    elif own.exact and own_book_correct == len(own_book):
+        note = f"Exact in the paper's own setting, wrong only outside it. {causes}"
+    else:
+        steps = "; ".join(f"{kind} {count} ({step})" for kind, found in own.breakdown for step, count in found)
+        book = f"{own_book_correct} of the book's {len(own_book)} moves in it correct" if own_book else ""
+        note = f"Wrong in the paper's own setting too: {'; '.join(x for x in (steps, book) if x)}. {causes}"
     return Claim(
         "The procedure of Sec. 2 (branch rule, eqs. 11, 13, 15) computes that profile.",
         "The derivation as printed.",
-        f"On {study.n} random moves it returns a correct profile for {study.printed_correct} of the "
-        f"{study.feasible} that have one ({study.printed_correct / study.feasible:.1%}).",
+        result + ".",
         status,
-        "Eq. 13's denominator is misprinted, the branch rule is not the exact condition, and Case B "
-        "only cruises at +vmax; see the errata and chapter 5.")
+        note)
 
 
 def arm_geometry_claim(verdict_2, verdict_3):
