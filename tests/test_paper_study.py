@@ -278,6 +278,7 @@ def test_book_moves_agree_with_direct_calls(book_moves):
     for move in book_moves:
         m = move.move
         assert move.printed == plan_as_printed(**m), move.label
+        assert (move.rule_ratio <= 1) == (move.printed.branch == "A"), move.label
         assert move.setting == setting_of(m), move.label
         assert move.why.startswith(move.setting + ": "), move.label
         q, p = move.printed.profile, plan(**m)

@@ -21,7 +21,10 @@ profile, nor its boundary conditions: that is the point of the comparison.
 :func:`plan_as_printed_batch` is the same procedure on numpy arrays, and
 :func:`compare_with_corrected` runs it beside :func:`optaccel.plan_batch`
 over 10**6 seeded random moves (:func:`study_moves`), counting each kind of
-failure with its cause -- the study behind the book's table.
+failure with its cause, in all and by setting (:data:`STUDY_SETTINGS`; the
+paper's own is rest to rest with positive displacement) -- the study behind
+the book's table.  :func:`book_moves_as_printed` applies the same rules to
+the joint moves of the book's experiments (Fig. 8, the gate move).
 This module holds no corrected code; see :mod:`optaccel.planner`.
 """
 
@@ -696,6 +699,11 @@ class BookMove:
     failures: tuple
     correct: bool
     why: str
+
+    @property
+    def rule_ratio(self):
+        """``(v0 + amax*tf/2) / vmax``: the paper's rule picks Case A when <= 1."""
+        return (self.v0 + 0.5 * self.amax * self.tf) / self.vmax
 
     @property
     def move(self):
