@@ -188,7 +188,7 @@ def printed_procedure_claim(study, corrected_is_optimal, book_moves=None):
         status = "reproduced (computation)"
     else:
         status = "corrected" if corrected_is_optimal else "not reproduced"
-    setting = dict((row.setting, row) for row in study.by_setting)
+    setting = {row.setting: row for row in study.by_setting}
     own, negative, still = (setting[name] for name in paper.STUDY_SETTINGS[:3])
     moving = [setting[name] for name in paper.STUDY_SETTINGS[3:]]
     result = (f"On {study.n} random moves it returns a correct profile for {study.printed_correct} of the "
