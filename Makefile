@@ -14,15 +14,18 @@ KERNEL_NAME := optaccel
 KERNEL_DISPLAY := optaccel (.venv)
 KERNEL_PREFIX ?= --sys-prefix
 REGISTER_KERNEL = $(BIN)/python -m ipykernel install $(KERNEL_PREFIX) --name $(KERNEL_NAME) --display-name "$(KERNEL_DISPLAY)"
+# The venv's kernels read .venv/etc/ipython/ipython_kernel_config.py (figures at 2x resolution).
+KERNEL_CONFIG = install -D -m 644 tools/ipython_kernel_config.py $(VENV)/etc/ipython/ipython_kernel_config.py
 
 venv: $(STAMP)
 
-$(STAMP): requirements.lock pyproject.toml
+$(STAMP): requirements.lock pyproject.toml tools/ipython_kernel_config.py
 	@$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "optaccel is locked for Python 3.11, found " + sys.version.split()[0]'
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --require-hashes --no-deps -r requirements.lock
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	$(REGISTER_KERNEL)
+	$(KERNEL_CONFIG)
 	@touch $(STAMP)
 
 # A clean build each time: every notebook runs, no stale page survives. The notebooks run first,
@@ -61,6 +64,7 @@ lab: $(STAMP)
 
 kernel: $(STAMP)
 	$(REGISTER_KERNEL)
+	$(KERNEL_CONFIG)
 
 # Name the project's kernel in every notebook's metadata (run once, then re-execute nothing).
 kernelspec: $(STAMP)

@@ -154,8 +154,11 @@ const column = document.querySelector('article.bd-article') || document.querySel
 return Array.from((column || document).querySelectorAll('img'))
   .filter(i => i.complete && i.naturalWidth > 0 && !/\\.svg(\\?|$)/i.test(i.currentSrc || i.src))
   .map(i => ({src: (i.currentSrc || i.src).split('/').pop(), natural: i.naturalWidth,
-              shown: i.getBoundingClientRect().width}));
+              shown: i.getBoundingClientRect().width, figure: i.closest('div.cell_output') !== null}));
 """
+
+#: Pixels per displayed pixel of every notebook figure (retina PNG, tools/ipython_kernel_config.py).
+FIGURE_DENSITY = 2.0
 
 
 # Pages known to fail the layout check.  Strict: once a page is fixed its entry must go.  (The
@@ -171,7 +174,7 @@ def layout_params():
 
 @pytest.mark.parametrize("page", layout_params(), ids=lambda p: str(p.relative_to(HTML)) if p else "none")
 def test_page_layout(browser, server, page):
-    """Check nothing sticks out of the column or is cut off, and no image is upscaled."""
+    """Check nothing sticks out of the column or is cut off, no image is upscaled, figures are 2x."""
     browser.get(server + page.relative_to(HTML).as_posix())
     assert wait_for(browser, "return document.readyState === 'complete'"), page
     if browser.execute_script("return document.querySelectorAll('.math').length > 0"):
@@ -180,8 +183,14 @@ def test_page_layout(browser, server, page):
         browser.execute_async_script("const done = arguments[arguments.length - 1];"
                                      "MathJax.startup.promise.then(() => done(true));")
     overflowing = browser.execute_script(OVERFLOW_SCRIPT)
-    upscaled = [image for image in browser.execute_script(IMAGE_SCRIPT) if image["natural"] < image["shown"] - 0.5]
+    images = browser.execute_script(IMAGE_SCRIPT)
+    upscaled = [image for image in images if image["natural"] < image["shown"] - 0.5]
+    # a figure must stay sharp on a screen of FIGURE_DENSITY device pixels per CSS pixel
+    blurred = [image for image in images
+               if image["figure"] and image["natural"] < FIGURE_DENSITY * image["shown"] - 1.0]
     problems = [f"not in a scroll container: {item}" for item in overflowing]
     problems += [f"image shown at {image['shown']:.0f} px from {image['natural']} px: {image['src']}"
                  for image in upscaled]
+    problems += [f"figure shown at {image['shown']:.0f} px from only {image['natural']} px "
+                 f"(< {FIGURE_DENSITY:g}x): {image['src']}" for image in blurred]
     assert not problems, f"{page.relative_to(HTML)}:\n  " + "\n  ".join(problems)
