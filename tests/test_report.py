@@ -7,26 +7,52 @@ can take), and the full report is run once against reference values: the
 statuses and numbers the book shows today.
 """
 
+import itertools
 from types import SimpleNamespace
 
 import pytest
 
-from optaccel import experiments, paper, protocol, report
+from optaccel import experiments, optimality, paper, protocol, report
 from optaccel.experiments import TIE_PCT
 
 PEAKS = {"traditional_t": 110.5, "s_curve": 80.3, "optimal_t": 16.0}
 
 
-@pytest.mark.parametrize("excess, below, status", [
-    ([1.1e-5, 2e-7], 0, "reproduced (linear program)"),
-    ([1.1e-5, -0.5], 1, "not reproduced"),
-    ([], 0, "not reproduced"),  # nothing compared is no evidence
+def _lp_check(excess=(1.1e-5, 2e-7), short=0, found_impossible=0):
+    """A made-up stratified check: every possible stratum has ``excess``, the first ``short`` has one move less."""
+    quota = len(excess)
+    strata = []
+    for key in itertools.product(optimality.SHAPES, optimality.DIRECTIONS, optimality.DISPLACEMENTS):
+        reason = optimality.IMPOSSIBLE_STRATA.get(key, "")
+        values = () if reason else tuple(excess)
+        if not reason and short:
+            values, short = values[1:], short - 1
+        move = dict(theta0=0.0, thetaf=1.0, tf=2.0, vmax=1.0, amax=1.0, v0=0.0, vf=0.0)
+        strata.append(optimality.LPStratum(*key, reason, found_impossible if reason else 1000,
+                                           (move,) * len(values), values))
+    return optimality.LPCheck(tuple(strata), quota, 100, 20_000, 7)
+
+
+@pytest.mark.parametrize("check, status, counts", [
+    (_lp_check(), "reproduced (linear program)", "on 8 strata × 2 random moves"),
+    (_lp_check(excess=(1.1e-5, -0.5)), "not reproduced", "on 8 strata × 2 random moves"),
+    # within the solver's tolerance
+    (_lp_check(excess=(1.1e-5, -0.9e-6)), "reproduced (linear program)", "on 8 strata × 2 random moves"),
+    # a stratum short of its quota
+    (_lp_check(short=1), "not reproduced", "on 8 strata of 1/2/2/2/2/2/2/2 random moves (quota 2)"),
+    # an "impossible" stratum was reached
+    (_lp_check(found_impossible=1), "not reproduced", "on 8 strata × 2 random moves"),
+    # nothing compared is no evidence
+    (_lp_check(excess=()), "not reproduced", "on 8 strata × 0 random moves"),
 ])
-def test_least_acceleration_status(excess, below, status):
-    """Check claim 1: reproduced only when the LP is never below the planner on some moves."""
-    claim = report.least_acceleration_claim(excess, below)
-    assert claim.status == status, (excess, below)
-    assert f"on {len(excess)} random moves ({below} below)" in claim.result
+def test_least_acceleration_status(check, status, counts):
+    """Check claim 1: reproduced only when every possible stratum is full and the LP is never below."""
+    claim = report.least_acceleration_claim(check)
+    assert claim.status == status, check
+    assert counts in claim.result, claim.result
+    assert f": {check.below} below by more than 1e-6;" in claim.result, claim.result
+    found = sum(s.found for s in check.impossible)
+    assert f"impossible: {found} of the 20000 random moves" in claim.result, claim.result
 
 
 @pytest.mark.parametrize("correct, feasible, optimal, status", [
@@ -135,7 +161,9 @@ def test_report_today(claims):
         assert claim.status in report.STATUSES, claim
         assert claim.row == (claim.claim, claim.evidence, claim.result, claim.status, claim.note)
         assert len(claim.row) == len(report.HEADER)
-    assert "(0 below)" in claims[0].result and "velocity terms reach 5.6 %" in claims[3].result
+    assert f"on 8 strata × {report.LP_MOVES} random moves" in claims[0].result, claims[0].result
+    assert ": 0 below by more than 1e-6;" in claims[0].result and "impossible: 0 of the" in claims[0].result
+    assert "velocity terms reach 5.6 %" in claims[3].result
     study = protocol.protocol_study()
     assert claims[6].status == ("reproduced (simulation)" if not study.failures else "partly")
     paper_cases = [c for c in study.compared if c.at_amax]

@@ -22,13 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from optaccel import experiments, paper, protocol, sensitivity
+from optaccel import experiments, optimality, paper, protocol, sensitivity
 from optaccel.derivation.errata import errata
 from optaccel.dynamics import joint_forces, transmission_ratios
-from optaccel.optimality import lp_min_peak_acceleration
 from optaccel.parameters import AXES, load_parameters
-from optaccel.planner import InfeasibleError, plan
-from optaccel.sampling import random_moves
 
 __all__ = [
     "STATUSES",
@@ -54,9 +51,10 @@ STATUSES = {
 #: Column titles of the report's table, in the order of :class:`Claim`'s fields.
 HEADER = ("claim", "the paper's evidence", "our result", "status", "why")
 
-#: Random moves of the linear-program check, and their seed (:func:`optaccel.sampling.random_moves`).
-LP_MOVES = 40
-LP_SEED = 7
+#: Moves per stratum of the linear-program check, and their seed (the defaults
+#: of :func:`optaccel.optimality.lp_check`, so that report and book agree).
+LP_MOVES = optimality.MOVES_PER_STRATUM
+LP_SEED = optimality.CHECK_SEED
 
 #: Velocity terms below this share of rated torque count as negligible [%].
 NEGLIGIBLE_PCT = 1.0
@@ -108,8 +106,7 @@ def claims(params=None):
         arm's geometry, the dynamics, Fig. 8, Figs. 9-12, the conclusion.
     """
     params = load_parameters() if params is None else params
-    excess, below = _lp_check()
-    least = least_acceleration_claim(excess, below)
+    least = least_acceleration_claim(optimality.lp_check(LP_MOVES, seed=LP_SEED))
     verdicts = {record.equation: record.verdict for record in errata()}
     gate = experiments.gate_move(params)
     share = _velocity_term_share(params, gate)
@@ -130,29 +127,40 @@ def claims(params=None):
     )
 
 
-def least_acceleration_claim(excess, below):
+def least_acceleration_claim(check):
     """Claim 1 (Sec. 2) from the linear-program check.
 
     Parameters
     ----------
-    excess : sequence of float
-        Per compared move, the LP's minimum over the planner's ``|a|``, minus 1.
-    below : int
-        Moves where the LP's minimum is below the planner's ``|a|``.
+    check : optaccel.optimality.LPCheck
+        :func:`optaccel.optimality.lp_check`: the planner's ``|a|`` against
+        the linear program, stratified by shape of move.
 
     Returns
     -------
     Claim
-        ``"reproduced (linear program)"`` when no move is below.
+        ``"reproduced (linear program)"`` when every possible stratum has
+        its full quota, no impossible stratum a move, and no move is below
+        (:attr:`optaccel.optimality.LPCheck.holds`).
     """
+    possible, quota = check.possible, check.moves_per_stratum
+    counts = (f"{len(possible)} strata × {quota} random moves"
+              if all(s.compared == quota for s in possible)
+              else f"{len(possible)} strata of " + "/".join(str(s.compared) for s in possible)
+              + f" random moves (quota {quota})")
+    found = sum(s.found for s in check.impossible)
+    tolerance = f"{optimality.BELOW_RTOL:.0e}".replace("e-0", "e-")  # 1e-6
     return Claim(
         "The T profile of least constant acceleration meets the move's distance, time and limits, "
         "and no profile needs less (Sec. 2).",
         "Argument and eqs. 9-15; no numerical check.",
-        f"A linear program over all piecewise-constant profiles (N = 300) is never below the planner's |a| "
-        f"on {len(excess)} random moves ({below} below); it exceeds it by at most {max(excess, default=np.nan):.1e} "
-        "(discretisation).",
-        "reproduced (linear program)" if below == 0 and len(excess) else "not reproduced",
+        f"A linear program over all piecewise-constant profiles (N = {check.intervals}) against the "
+        f"planner's |a| on {counts} (triangle or trapezoid, accelerating or decelerating first, D > 0, "
+        f"= 0 or < 0): {check.below} below by more than {tolerance}; at most "
+        f"{check.largest_excess:.1e} above (discretisation). The {len(check.impossible)} other strata (a "
+        f"trapezoid with D = 0 or of the sign opposite its cruise) are impossible: {found} of the "
+        f"{check.drawn} random moves drawn fall in them.",
+        "reproduced (linear program)" if check.holds and check.compared else "not reproduced",
         "Holds for every shape once the corrected planner is used.")
 
 
@@ -347,27 +355,6 @@ def _share_status(held, compared):
 def _lowest(peaks):
     """Whether the optimal T has the lowest peak, by the sensitivity studies' rule."""
     return sensitivity.SensitivityCase("report", "", "", dict(peaks)).holds is True
-
-
-def _lp_check():
-    """The planner's ``|a|`` against the linear program on random moves.
-
-    Moves that are infeasible or need no acceleration are not compared.
-    """
-    moves = random_moves(np.random.default_rng(LP_SEED), LP_MOVES)
-    excess, below = [], 0
-    for i in range(LP_MOVES):
-        move = {k: float(v[i]) for k, v in moves.items()}
-        try:
-            profile = plan(**move)
-        except InfeasibleError:
-            continue
-        if profile.a == 0:
-            continue
-        lp = lp_min_peak_acceleration(**{k: v for k, v in move.items() if k != "amax"})
-        excess.append(lp / abs(profile.a) - 1)
-        below += lp < abs(profile.a) * (1 - 1e-6)
-    return excess, below
 
 
 def _velocity_term_share(params, gate):
