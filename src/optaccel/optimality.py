@@ -58,10 +58,13 @@ DIRECTIONS = ("accelerate-first", "decelerate-first")
 #: The sign of the displacement ``D = thetaf - theta0``.
 DISPLACEMENTS = ("positive", "zero", "negative")
 
-_CRUISE_UP = ("it cruises at +vmax, and with |v0|, |vf| <= vmax no phase has a negative mean "
-              "velocity and the cruise a positive one, so D > 0")
-_CRUISE_DOWN = ("it cruises at -vmax, and with |v0|, |vf| <= vmax no phase has a positive mean "
-                "velocity and the cruise a negative one, so D < 0")
+# A ramp between v0 (or vf) and +vmax has the mean velocity (v0 + vmax)/2 >= 0, so
+# D >= vmax (t2 - t1) >= 0; D = 0 would need v0 = vf = -vmax and no cruise, a move whose
+# least-|a| profile is the triangle through v = 0, not a trapezoid.  Mirrored for -vmax.
+_CRUISE_UP = ("it cruises at +vmax and, as |v0|, |vf| <= vmax, neither ramp has a negative mean "
+              "velocity: D > 0")
+_CRUISE_DOWN = ("it cruises at -vmax and, as |v0|, |vf| <= vmax, neither ramp has a positive mean "
+                "velocity: D < 0")
 
 #: The strata ``(shape, direction, displacement)`` no valid move reaches, and why.
 IMPOSSIBLE_STRATA = {
