@@ -88,7 +88,7 @@ CHECK_INTERVALS = 100
 
 _DIRECTION_SIGN = {"accelerate-first": 1.0, "decelerate-first": -1.0}
 _DISPLACEMENT_SIGN = {"positive": 1.0, "zero": 0.0, "negative": -1.0}
-#: Draw batches of :func:`lp_check` at most, in units of its ``draws``.
+# lp_check draws at most this many batches of `draws` random moves
 _MAX_BATCHES = 20
 
 
