@@ -146,10 +146,10 @@ def test_impossible_strata_at_the_argument_edge():
 
 
 def test_short_move_in_scaled_units():
-    """Check the LP of an 8 ms move, solved in units of tf and vmax, is not below the planner at N = 300.
+    """Check the LP of an 8 ms move is not below the planner at N = 300.
 
-    In the move's own units HiGHS's absolute tolerances put it 2e-5 below (measured): why
-    lp_check solves in scaled units.
+    Given in the move's own units, HiGHS's absolute tolerances put it 2e-5 below (measured):
+    why lp_min_peak_acceleration solves in units of tf and vmax.
     """
     move = dict(theta0=-5.664115083551895, thetaf=-5.664115083551895, tf=0.007815508389311419,
                 vmax=0.21592963626332015, amax=77.03694757418938, v0=-0.13084239707099637,

@@ -107,10 +107,20 @@ def lp_min_peak_acceleration(theta0, thetaf, tf, *, vmax, v0=0.0, vf=0.0, interv
     float
         The minimum peak ``|acceleration|``; ``inf`` when no such profile
         meets the velocity limit.
+
+    Notes
+    -----
+    The program is solved in units where ``tf = 1`` and ``vmax = 1`` (time
+    ``tf``, position ``vmax * tf``) and its minimum scaled back by ``vmax /
+    tf``: HiGHS's tolerances are absolute, and in a move's own units a
+    short move (``tf = 8 ms``) would put the minimum 2e-5 below the true one.
     """
     theta0, thetaf, tf, vmax, _, v0, vf = _check_move(theta0, thetaf, tf, vmax, 1.0, v0, vf)
     if int(intervals) != intervals or intervals < 2:
         raise ValueError(f"intervals must be an integer >= 2, got {intervals!r}")
+    scale = vmax / tf
+    distance, v0, vf = (thetaf - theta0) / (vmax * tf), v0 / vmax, vf / vmax
+    theta0, thetaf, tf, vmax = 0.0, distance, 1.0, 1.0
     n = int(intervals)
     h = tf / n
     k = np.arange(n)
@@ -131,7 +141,7 @@ def lp_min_peak_acceleration(theta0, thetaf, tf, *, vmax, v0=0.0, vf=0.0, interv
         return math.inf
     if result.status != 0:
         raise RuntimeError(f"linear program failed: {result.message}")
-    return float(result.fun)
+    return float(result.fun) * scale
 
 
 @dataclass(frozen=True)
@@ -297,11 +307,11 @@ def lp_check(moves_per_stratum=MOVES_PER_STRATUM, *, seed=CHECK_SEED, intervals=
     at ``+-vmax``).  Moves drawn into an impossible stratum would be
     compared too, and make the check incomplete.
 
-    The program is solved in units where ``tf = 1`` and ``vmax = 1`` (time
-    ``tf``, position ``vmax * tf``): HiGHS's tolerances are absolute, and
-    in the move's own units a short move (``tf = 8 ms``) puts the program
-    2e-5 below the planner at ``N = 300`` -- constraints met only to the
-    solver's tolerance, not a better profile.
+    Each program is solved in units of ``tf`` and ``vmax``
+    (:func:`lp_min_peak_acceleration`): in a move's own units HiGHS's
+    absolute tolerances put a short move (``tf = 8 ms``) 2e-5 below the
+    planner at ``N = 300`` -- constraints met only to the solver's
+    tolerance, not a better profile.
     """
     for name, value in (("moves_per_stratum", moves_per_stratum), ("draws", draws)):
         if int(value) != value or value < 1:
@@ -335,9 +345,7 @@ def lp_check(moves_per_stratum=MOVES_PER_STRATUM, *, seed=CHECK_SEED, intervals=
 
 
 def _excess(move, intervals):
-    """The program's minimum over the planner's ``|a|``, minus 1, in units of ``tf`` and ``vmax``."""
-    acceleration = abs(plan(**move).a) * move["tf"] / move["vmax"]
-    lp = lp_min_peak_acceleration(0.0, (move["thetaf"] - move["theta0"]) / (move["vmax"] * move["tf"]), 1.0,
-                                  vmax=1.0, v0=move["v0"] / move["vmax"], vf=move["vf"] / move["vmax"],
-                                  intervals=intervals)
-    return lp / acceleration - 1.0
+    """The program's minimum over the planner's ``|a|``, minus 1."""
+    lp = lp_min_peak_acceleration(move["theta0"], move["thetaf"], move["tf"], vmax=move["vmax"],
+                                  v0=move["v0"], vf=move["vf"], intervals=intervals)
+    return lp / abs(plan(**move).a) - 1.0
