@@ -121,3 +121,6 @@ def test_protocol_table_from_constants(params):
     assert "2.85 x" in rows["spare time per gate segment"]
     assert rows["via velocities"].endswith(" 0")
     assert "12.9 x the optimal |a|" in rows["Fig. 8's move"]
+    assert '"shortest-time"' in rows["gate move's durations"]
+    assert rows["protocol variants"] == ("jerk time x 0.5, x 1.5; comparators at 1.25, 2, 4 x the optimal |a| "
+                                         "(clipped to amax); gate durations equal-spare, equal")

@@ -23,6 +23,15 @@ so an axis on the traditional T curve needs about its rated torque plus
 gravity and friction; the S curve's jerk limit reaches ``amax`` in
 :data:`JERK_TIME_S`.
 
+**Protocol choices** are keyword arguments of :func:`single_axis` and
+:func:`gate_move` whose defaults are the book's protocol: ``jerk_time_s``
+(:data:`JERK_TIME_S`), ``comparator_accel`` (None: both comparators at the
+axis's ``amax``; a number: at that many times the optimal T's ``|a|`` of
+each joint's move, clipped to ``amax``, :func:`comparator_limits` -- the
+"accel ratio" of :mod:`optaccel.protocol`) and, for the gate move,
+``duration_rule`` (:data:`DURATION_RULES`, :func:`segment_durations`).
+:func:`optaccel.sensitivity.parameter_sensitivity` varies them.
+
 **Simulation** (:mod:`optaccel.servo`): the plan of every joint is sampled
 every :data:`SUBSTEPS`-th of the controller period, the load torques come
 from :func:`optaccel.dynamics.load_torque` along the plan of all four
@@ -40,7 +49,8 @@ the usual rule (the mean of the two adjacent segments' mean velocities
 where they have the same sign, else zero).  The durations are the
 segments' shortest feasible times (:func:`optaccel.planner.min_time` of
 their slowest joint) scaled together to the 8 s total, so that every
-segment is equally demanding.  Why this reading: the paper's planner is a
+segment is equally demanding (``duration_rule="shortest-time"``; the
+alternatives of :data:`DURATION_RULES` split the time otherwise).  Why this reading: the paper's planner is a
 per-axis, per-move profile with boundary velocities, which this applies
 unchanged; one profile on a path parameter along the straight lines
 through the points would need infinite joint accelerations at the corners
@@ -66,7 +76,9 @@ Every result is a frozen dataclass; nothing here draws
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -76,7 +88,7 @@ from optaccel.kinematics import check_strokes, forward_kinematics, inverse_kinem
 from optaccel.optimal_s import plan_s
 from optaccel.parameters import AXES, load_parameters
 from optaccel.path import PathJointProfile, passing_times, path_limits, spline_path, tool_speed
-from optaccel.planner import InfeasibleError, min_time, plan
+from optaccel.planner import InfeasibleError, _real, min_time, plan
 from optaccel.profiles import SegmentedProfile
 from optaccel.servo import drive_tunings
 from optaccel.simulation import _simulate
@@ -95,11 +107,13 @@ __all__ = [
     "TIE_PCT",
     "READINGS",
     "CURVE_KNOTS",
+    "DURATION_RULES",
     "AxisLimits",
     "SegmentedProfile",
     "SingleAxisExperiment",
     "GateExperiment",
     "axis_limits",
+    "comparator_limits",
     "plan_profile",
     "via_velocities",
     "segment_durations",
@@ -143,6 +157,12 @@ READINGS = ("segments", "curve")
 #: Knot spacing of the curve reading (chord-length spacing leaves the vertical stroke on the gate).
 CURVE_KNOTS = "centripetal"
 
+#: Rules of :func:`segment_durations`; the first, the default, makes every segment equally demanding.
+DURATION_RULES = ("shortest-time", "equal-spare", "equal")
+
+#: The comparators: the kinds that ``comparator_accel`` plans at a reduced limit.
+_COMPARATORS = ("traditional_t", "s_curve")
+
 
 @dataclass(frozen=True)
 class AxisLimits:
@@ -162,31 +182,87 @@ class AxisLimits:
     jmax: float
 
 
-def axis_limits(params):
+def axis_limits(params, *, jerk_time_s=JERK_TIME_S):
     """The joints' planning limits from the motors and drives.
 
     Parameters
     ----------
     params : RobotParameters
+    jerk_time_s : float
+        Time the jerk limit takes to reach ``amax`` [s], > 0.
 
     Returns
     -------
     tuple of AxisLimits
         In the order of :data:`optaccel.parameters.AXES`: ``vmax = rated
         speed / N``, ``amax = rated torque / (J_nominal N)``, ``jmax = amax /
-        JERK_TIME_S`` (``N`` the transmission ratio, ``J_nominal`` the
+        jerk_time_s`` (``N`` the transmission ratio, ``J_nominal`` the
         drive's inertia setting).
     """
+    jerk_time_s = _check_jerk_time(jerk_time_s)
     limits = []
     for axis, tuning in zip(params.axes, drive_tunings(params), strict=True):
         ratio = axis.transmission.ratio
         amax = axis.motor.rated_torque_nm / (tuning.inertia_kgm2 * ratio)
         limits.append(AxisLimits(axis.name, vmax=axis.motor.rated_speed_rad_s / ratio, amax=amax,
-                                 jmax=amax / JERK_TIME_S))
+                                 jmax=amax / jerk_time_s))
     return tuple(limits)
 
 
-def plan_profile(kind, theta0, thetaf, tf, limits, *, v0=0.0, vf=0.0):
+def _check_jerk_time(jerk_time_s):
+    """``jerk_time_s`` as a float, or a ValueError."""
+    value = _real("jerk_time_s", jerk_time_s)
+    if not 0.0 < value < math.inf:
+        raise ValueError(f"jerk_time_s must be finite and > 0, got {jerk_time_s!r}")
+    return value
+
+
+def _check_accel_ratio(accel_ratio):
+    """``comparator_accel`` as None or a float >= 1, or a ValueError."""
+    if accel_ratio is None:
+        return None
+    value = _real("comparator_accel", accel_ratio)
+    if not 1.0 <= value < math.inf:
+        raise ValueError(f"comparator_accel must be None or a finite ratio >= 1, got {accel_ratio!r}")
+    return value
+
+
+def comparator_limits(limits, optimal_acceleration, accel_ratio, *, jerk_time_s=JERK_TIME_S):
+    """The comparators' limits at a ratio to the optimal T's ``|a|``.
+
+    Parameters
+    ----------
+    limits : AxisLimits
+        The joint's limits.
+    optimal_acceleration : float
+        ``|a|`` of the optimal T curve of the move (:func:`optaccel.plan`).
+    accel_ratio : float or None
+        The comparators' acceleration limit over ``optimal_acceleration``,
+        ``>= 1`` (below 1 the traditional T cannot make the move's time);
+        the "accel ratio" of :mod:`optaccel.protocol`.  None: ``limits``
+        unchanged (the comparators at ``amax``).
+    jerk_time_s : float
+        The S curve's jerk time at that limit [s].
+
+    Returns
+    -------
+    AxisLimits
+        ``limits`` with ``amax = min(accel_ratio * optimal_acceleration,
+        limits.amax)`` and ``jmax = amax / jerk_time_s``; at a ratio of 1
+        the limit is raised by 1e-9 relative (the traditional T is then
+        the optimal T, on its feasibility boundary).  Unchanged when
+        ``optimal_acceleration`` is 0 (every limit gives the same move).
+    """
+    accel_ratio, jerk_time_s = _check_accel_ratio(accel_ratio), _check_jerk_time(jerk_time_s)
+    if accel_ratio is None or optimal_acceleration == 0.0:
+        return limits
+    nudge = 1.0 + 1e-9 if accel_ratio == 1.0 else 1.0
+    accel = min(optimal_acceleration * accel_ratio * nudge, limits.amax)
+    return dataclasses.replace(limits, amax=accel, jmax=accel / jerk_time_s)
+
+
+def plan_profile(kind, theta0, thetaf, tf, limits, *, v0=0.0, vf=0.0, comparator_accel=None,
+                 jerk_time_s=JERK_TIME_S):
     """One joint's move under the profile ``kind``.
 
     Parameters
@@ -197,6 +273,13 @@ def plan_profile(kind, theta0, thetaf, tf, limits, *, v0=0.0, vf=0.0):
         The move, as for :func:`optaccel.planner.plan`.
     limits : AxisLimits
         The joint's limits.
+    comparator_accel : float, optional
+        None: the comparators (traditional T, S curve) at ``limits``; a
+        number: at that ratio to the optimal T's ``|a|`` of this move
+        (:func:`comparator_limits`).
+    jerk_time_s : float
+        The S curve's jerk time at a reduced limit [s] (only with
+        ``comparator_accel``).
 
     Returns
     -------
@@ -205,6 +288,9 @@ def plan_profile(kind, theta0, thetaf, tf, limits, *, v0=0.0, vf=0.0):
         :func:`optaccel.comparators.s_curve` or :func:`optaccel.plan_s`
         (both S curves with the jerk limit ``limits.jmax``).
     """
+    if comparator_accel is not None and kind in _COMPARATORS:
+        optimal = abs(plan(theta0, thetaf, tf, vmax=limits.vmax, amax=limits.amax, v0=v0, vf=vf).a)
+        limits = comparator_limits(limits, optimal, comparator_accel, jerk_time_s=jerk_time_s)
     bounds = dict(vmax=limits.vmax, amax=limits.amax, v0=v0, vf=vf)
     if kind == "optimal_t":
         return plan(theta0, thetaf, tf, **bounds)
@@ -256,7 +342,8 @@ class SingleAxisExperiment:
 
 
 def single_axis(params=None, *, axis="horizontal", start_pose=FIG8_START_POSE, end_pose=FIG8_END_POSE,
-                tf=FIG8_DURATION_S, settle_s=SETTLE_S, substeps=SUBSTEPS, inertia_setting=1.0, kinds=KINDS):
+                tf=FIG8_DURATION_S, settle_s=SETTLE_S, substeps=SUBSTEPS, inertia_setting=1.0, kinds=KINDS,
+                jerk_time_s=JERK_TIME_S, comparator_accel=None):
     """Fig. 8: move one axis alone, same distance and time for each profile.
 
     Parameters
@@ -280,6 +367,12 @@ def single_axis(params=None, *, axis="horizontal", start_pose=FIG8_START_POSE, e
     kinds : sequence of str
         The profiles to simulate, from :data:`KINDS` and
         :data:`BEYOND_KINDS`; default the paper's three.
+    jerk_time_s : float
+        The S curves' jerk time (:func:`axis_limits`) [s].
+    comparator_accel : float, optional
+        The comparators' acceleration limit as a ratio to the optimal T's
+        ``|a|``, clipped to ``amax`` (:func:`comparator_limits`); default
+        None, the axis's ``amax`` (the paper's protocol).
 
     Returns
     -------
@@ -292,43 +385,46 @@ def single_axis(params=None, *, axis="horizontal", start_pose=FIG8_START_POSE, e
     """
     params = load_parameters() if params is None else params
     kinds = _check_kinds(kinds)
-    start, end_value, limits = _single_axis_move(params, axis, start_pose, end_pose)
+    start, end_value, limits = _single_axis_move(params, axis, start_pose, end_pose, jerk_time_s=jerk_time_s)
     return _axis_move(params, axis, start, end_value, tf, limits, settle_s=settle_s, substeps=substeps,
-                      inertia_setting=inertia_setting, kinds=kinds)
+                      inertia_setting=inertia_setting, kinds=kinds, jerk_time_s=jerk_time_s,
+                      comparator_accel=_check_accel_ratio(comparator_accel))
 
 
-def _single_axis_move(params, axis, start_pose, end_pose):
+def _single_axis_move(params, axis, start_pose, end_pose, *, jerk_time_s=JERK_TIME_S):
     """Start joints, end value and limits of :func:`single_axis`'s move."""
     if axis not in AXES:
         raise ValueError(f"axis must be one of {AXES}, got {axis!r}")
     start = inverse_kinematics(params, start_pose)
     end_value = inverse_kinematics(params, end_pose)[AXES.index(axis)]
-    return start, end_value, axis_limits(params)[AXES.index(axis)]
+    return start, end_value, axis_limits(params, jerk_time_s=jerk_time_s)[AXES.index(axis)]
 
 
 def _axis_move(params, axis, start, end_value, tf, limits, *, settle_s, substeps, skip_infeasible=False,
-               inertia_setting=1.0, kinds=KINDS):
+               inertia_setting=1.0, kinds=KINDS, jerk_time_s=JERK_TIME_S, comparator_accel=None):
     """One joint from ``start`` to ``end_value`` in ``tf``, the others held; see :func:`single_axis`."""
     profiles = _axis_profiles(params, axis, start, end_value, tf, limits, skip_infeasible=skip_infeasible,
-                              kinds=kinds)
+                              kinds=kinds, jerk_time_s=jerk_time_s, comparator_accel=comparator_accel)
     moves = (_simulate(params, profiles, (axis,), settle_s=settle_s, substeps=substeps,
                        inertia_setting=inertia_setting) if profiles else {})
     return SingleAxisExperiment(axis=axis, theta0=float(start[AXES.index(axis)]), thetaf=float(end_value),
                                 tf=float(tf), limits=limits, moves=moves)
 
 
-def _axis_profiles(params, axis, start, end_value, tf, limits, *, skip_infeasible=False, kinds=KINDS):
+def _axis_profiles(params, axis, start, end_value, tf, limits, *, skip_infeasible=False, kinds=KINDS,
+                   jerk_time_s=JERK_TIME_S, comparator_accel=None):
     """The joint profiles of :func:`_axis_move`, by kind (infeasible kinds left out if skipped)."""
+    protocol = dict(jerk_time_s=jerk_time_s, comparator_accel=comparator_accel)
     column = AXES.index(axis)
     end = np.array(start, dtype=float)
     end[column] = end_value
     check_strokes(params, end)
-    joint_limits = list(axis_limits(params))
+    joint_limits = list(axis_limits(params, jerk_time_s=jerk_time_s))
     joint_limits[column] = limits
     profiles = {}
     for kind in kinds:
         try:
-            profiles[kind] = tuple(plan_profile(kind, start[k], end[k], tf, joint_limits[k])
+            profiles[kind] = tuple(plan_profile(kind, start[k], end[k], tf, joint_limits[k], **protocol)
                                    for k in range(4))
         except InfeasibleError:
             if not skip_infeasible:
@@ -361,8 +457,8 @@ def via_velocities(joint_points, durations):
     return velocities
 
 
-def segment_durations(joint_points, limits, total_s):
-    """Segment durations in proportion to each segment's shortest time.
+def segment_durations(joint_points, limits, total_s, *, rule="shortest-time"):
+    """Segment durations that sum to ``total_s``, by a rule.
 
     Parameters
     ----------
@@ -372,26 +468,40 @@ def segment_durations(joint_points, limits, total_s):
         Per joint.
     total_s : float
         Sum of the durations [s].
+    rule : {"shortest-time", "equal-spare", "equal"}
+        With ``m_i`` the largest :func:`optaccel.planner.min_time` of the
+        joints in segment ``i`` (rest to rest) and ``n`` the number of
+        segments: ``total_s * m_i / sum(m)`` (every segment equally
+        demanding, the default); ``m_i + (total_s - sum(m)) / n`` (an
+        equal share of the spare time each); ``total_s / n``.
 
     Returns
     -------
     ndarray, shape (p - 1,)
-        ``total_s * m_i / sum(m)`` with ``m_i`` the largest
-        :func:`optaccel.planner.min_time` of the joints in segment ``i``
-        (rest to rest).
 
     Raises
     ------
     ValueError
-        When ``total_s`` is shorter than the sum of the shortest times.
+        When ``total_s`` is shorter than the sum of the shortest times, or
+        the rule gives a segment less than its shortest time.
     """
+    if rule not in DURATION_RULES:
+        raise ValueError(f"rule must be one of {DURATION_RULES}, got {rule!r}")
     points = np.asarray(joint_points, dtype=float)
     shortest = np.array([max(min_time(a, b, vmax=lim.vmax, amax=lim.amax)
                              for a, b, lim in zip(start, end, limits, strict=True))
                          for start, end in itertools.pairwise(points)])
     if total_s < shortest.sum():
         raise ValueError(f"the path needs at least {shortest.sum():.6g} s, got total_s = {total_s!r}")
-    return total_s * shortest / shortest.sum()
+    if rule == "shortest-time":
+        return total_s * shortest / shortest.sum()
+    if rule == "equal-spare":
+        return shortest + (total_s - shortest.sum()) / shortest.size
+    durations = np.full(shortest.size, total_s / shortest.size)
+    if np.any(durations < shortest):
+        raise ValueError(f"equal durations of {durations[0]:.6g} s are shorter than the longest segment's "
+                         f"shortest time {shortest.max():.6g} s")
+    return durations
 
 
 @dataclass(frozen=True)
@@ -472,7 +582,8 @@ class GateExperiment:
 
 
 def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SETTLE_S,
-              substeps=SUBSTEPS, inertia_setting=1.0, kinds=KINDS, reading="segments"):
+              substeps=SUBSTEPS, inertia_setting=1.0, kinds=KINDS, reading="segments",
+              jerk_time_s=JERK_TIME_S, comparator_accel=None, duration_rule="shortest-time"):
     """Figs. 9-12: the gate move through the points in ``total_s``.
 
     Parameters
@@ -498,13 +609,25 @@ def gate_move(params=None, *, points=None, total_s=GATE_DURATION_S, settle_s=SET
         How the continuous-curve command is read (module docstring):
         rest-to-rest segments in joint space, or one C^2 spline through
         the points in Cartesian space with each profile on its arc length.
+    jerk_time_s : float
+        The S curves' jerk time (:func:`axis_limits`; under the curve
+        reading, of the path's limits) [s].
+    comparator_accel : float, optional
+        The comparators' acceleration limit as a ratio to the optimal T's
+        ``|a|`` of each joint's segment (of the path under the curve
+        reading), clipped to ``amax`` (:func:`comparator_limits`); default
+        None, ``amax`` (the paper's protocol).
+    duration_rule : str
+        How the segment reading splits ``total_s`` between the segments:
+        ``rule`` of :func:`segment_durations`, one of :data:`DURATION_RULES`.
 
     Returns
     -------
     GateExperiment
     """
     params = load_parameters() if params is None else params
-    plan_ = _gate_plan(params, points, total_s, kinds, reading)
+    plan_ = _gate_plan(params, points, total_s, kinds, reading, jerk_time_s=jerk_time_s,
+                       comparator_accel=comparator_accel, duration_rule=duration_rule)
     moves = _simulate(params, plan_.profiles, AXES, settle_s=settle_s, substeps=substeps,
                       inertia_setting=inertia_setting)
     return _gate_experiment(params, plan_, moves)
@@ -527,20 +650,22 @@ class _GatePlan:
     path_profiles: dict
 
 
-def _gate_plan(params, points, total_s, kinds, reading):
+def _gate_plan(params, points, total_s, kinds, reading, *, jerk_time_s=JERK_TIME_S, comparator_accel=None,
+               duration_rule="shortest-time"):
     """Plan every kind of the gate move (:func:`gate_move`'s arguments)."""
     if reading not in READINGS:
         raise ValueError(f"reading must be one of {READINGS}, got {reading!r}")
+    protocol = dict(jerk_time_s=jerk_time_s, comparator_accel=_check_accel_ratio(comparator_accel))
     kinds = _check_kinds(kinds)
     points = np.array(params.required_points if points is None else points, dtype=float)
     if points.ndim != 2 or points.shape[1] != 4 or len(points) < 2:
         raise ValueError(f"points must have shape (p, 4) with p >= 2, got {points.shape}")
     joints = _gate_joints(params, points)
-    limits = axis_limits(params)
+    limits = axis_limits(params, jerk_time_s=jerk_time_s)
     if reading == "curve":
-        return _gate_curve(params, points, joints, limits, total_s, kinds)
-    durations, velocities, segments = _segment_moves(joints, limits, total_s)
-    profiles = {kind: tuple(SegmentedProfile(tuple(plan_profile(kind, limits=limits[k], **segment[k])
+        return _gate_curve(params, points, joints, limits, total_s, kinds, protocol)
+    durations, velocities, segments = _segment_moves(joints, limits, total_s, rule=duration_rule)
+    profiles = {kind: tuple(SegmentedProfile(tuple(plan_profile(kind, limits=limits[k], **segment[k], **protocol)
                                                    for segment in segments))
                             for k in range(4))
                 for kind in kinds}
@@ -559,13 +684,14 @@ def _gate_joints(params, points):
     return joints
 
 
-def _segment_moves(joints, limits, total_s):
+def _segment_moves(joints, limits, total_s, *, rule="shortest-time"):
     """Durations, via velocities and the joint moves of the segment reading.
 
     The moves are one list per segment of one dict per joint, the keyword
-    arguments ``theta0, thetaf, tf, v0, vf`` of :func:`plan_profile`.
+    arguments ``theta0, thetaf, tf, v0, vf`` of :func:`plan_profile`;
+    ``rule`` as for :func:`segment_durations`.
     """
-    durations = segment_durations(joints, limits, total_s)
+    durations = segment_durations(joints, limits, total_s, rule=rule)
     velocities = via_velocities(joints, durations)
     segments = [[dict(theta0=joints[i, k], thetaf=joints[i + 1, k], tf=durations[i], v0=velocities[i, k],
                       vf=velocities[i + 1, k]) for k in range(joints.shape[1])]
@@ -573,12 +699,12 @@ def _segment_moves(joints, limits, total_s):
     return durations, velocities, segments
 
 
-def _gate_curve(params, points, joints, limits, total_s, kinds):
+def _gate_curve(params, points, joints, limits, total_s, kinds, protocol):
     """The curve reading of :func:`gate_move`: one spline, each profile on its arc length."""
     path = spline_path(points, knots=CURVE_KNOTS)
     bounds = path_limits(params, path, limits)
-    along = AxisLimits("path", vmax=bounds.vmax, amax=bounds.amax, jmax=bounds.amax / JERK_TIME_S)
-    path_profiles = {kind: plan_profile(kind, 0.0, path.length_m, total_s, along) for kind in kinds}
+    along = AxisLimits("path", vmax=bounds.vmax, amax=bounds.amax, jmax=bounds.amax / protocol["jerk_time_s"])
+    path_profiles = {kind: plan_profile(kind, 0.0, path.length_m, total_s, along, **protocol) for kind in kinds}
     profiles = {kind: tuple(PathJointProfile(params, path, profile, k) for k in range(4))
                 for kind, profile in path_profiles.items()}
     times = {kind: passing_times(profile, path.point_arc_length_m) for kind, profile in path_profiles.items()}

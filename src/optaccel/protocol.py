@@ -41,9 +41,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.signal import lfilter
 
-from optaccel.comparators import s_curve, time_optimal_s_curve, traditional_t
+from optaccel.comparators import time_optimal_s_curve
 from optaccel.dynamics import reflected_inertia
 from optaccel.experiments import (
+    DURATION_RULES,
     FIG8_DURATION_S,
     FIG8_END_POSE,
     FIG8_START_POSE,
@@ -54,6 +55,8 @@ from optaccel.experiments import (
     SUBSTEPS,
     TIE_PCT,
     axis_limits,
+    comparator_limits,
+    plan_profile,
     segment_durations,
     via_velocities,
 )
@@ -61,6 +64,7 @@ from optaccel.kinematics import inverse_kinematics
 from optaccel.optimality import lp_min_peak_acceleration
 from optaccel.parameters import AXES, load_parameters
 from optaccel.planner import InfeasibleError, min_time, plan
+from optaccel.sensitivity import COMPARATOR_ACCEL_RATIOS, FACTORS
 from optaccel.servo import drive_tunings, plant_inertia
 from optaccel.simulation import _simulate_jobs
 
@@ -297,20 +301,14 @@ def _accel_ratios(s_min, top):
     return tuple(sorted({1.0, *(float(r) for r in grid)}))
 
 
-def _profiles(kind, start, end, tf, limits, column, accel):
-    """Four joint profiles: ``kind`` on ``column`` at limit ``accel``, the others at rest."""
-    profiles = []
-    for k in range(4):
-        if k != column:
-            profiles.append(plan(start[k], start[k], tf, vmax=limits[k].vmax, amax=limits[k].amax))
-        elif kind == "optimal_t":
-            profiles.append(plan(start[k], end[k], tf, vmax=limits[k].vmax, amax=limits[k].amax))
-        elif kind == "traditional_t":
-            profiles.append(traditional_t(start[k], end[k], tf, vmax=limits[k].vmax, amax=accel))
-        else:
-            profiles.append(s_curve(start[k], end[k], tf, vmax=limits[k].vmax, amax=accel,
-                                    jmax=accel / JERK_TIME_S))
-    return tuple(profiles)
+def _profiles(kind, start, end, tf, limits, column, column_limits):
+    """Four joint profiles: ``kind`` on ``column`` within ``column_limits``, the others at rest.
+
+    ``column_limits``: the comparators' (:func:`optaccel.experiments.comparator_limits`)
+    or, for the optimal T, the axis's.
+    """
+    return tuple(plan_profile(kind, start[k], end[k], tf, column_limits) if k == column
+                 else plan(start[k], start[k], tf, vmax=limits[k].vmax, amax=limits[k].amax) for k in range(4))
 
 
 #: Moves of the study simulated together with their histories (bounds the memory to a few hundred MB).
@@ -387,13 +385,12 @@ def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTAN
                 smin = _s_curve_min_ratio(start[column], end_value, tf, lim.vmax, lim.amax, optimal)
                 s_min[(axis, fraction, ratio)] = smin
                 accels = _accel_ratios(smin, top)
-                labelled = {"optimal_t": _profiles("optimal_t", start, end, tf, limits, column, lim.amax)}
+                labelled = {"optimal_t": _profiles("optimal_t", start, end, tf, limits, column, lim)}
                 for r in accels:
-                    # at ratio 1 the traditional T is the optimal T; nudge the limit off the boundary
-                    accel = optimal * r * (1.0 + 1e-9) if r == 1.0 else min(optimal * r, lim.amax)
+                    comparator = comparator_limits(lim, optimal, r)
                     for kind in ("traditional_t", "s_curve"):
                         try:
-                            labelled[(kind, r)] = _profiles(kind, start, end, tf, limits, column, accel)
+                            labelled[(kind, r)] = _profiles(kind, start, end, tf, limits, column, comparator)
                         except InfeasibleError:
                             pass
                 groups.append((axis, float(fraction), float(ratio), float(tf), float(optimal), accels, labelled))
@@ -516,12 +513,11 @@ def explain_failures(study, params=None, *, limit=None, substeps=_STUDY_SUBSTEPS
         start, end_value = _stroke_move(params, case.axis, case.distance_fraction)
         end = start.copy()
         end[column] = end_value
-        accel = case.optimal_acceleration * case.accel_ratio * (1.0 + 1e-9 if case.accel_ratio == 1.0 else 1.0)
-        accel = min(accel, limits[column].amax)
-        profiles = {"optimal_t": _profiles("optimal_t", start, end, case.tf, limits, column, accel)}
+        comparator = comparator_limits(limits[column], case.optimal_acceleration, case.accel_ratio)
+        profiles = {"optimal_t": _profiles("optimal_t", start, end, case.tf, limits, column, limits[column])}
         for kind in ("traditional_t", "s_curve"):
             if math.isfinite(case.peak_torque_pct[kind]):
-                profiles[kind] = _profiles(kind, start, end, case.tf, limits, column, accel)
+                profiles[kind] = _profiles(kind, start, end, case.tf, limits, column, comparator)
         labelled.append(profiles)
         # the move's plant inertia (acceleration-weighted, as in the simulation) over the drive's setting
         time = np.linspace(0.0, case.tf, 801)
@@ -613,8 +609,8 @@ def protocol_table(params=None):
          f"{FIG8_START_POSE[2]:g} m in {FIG8_DURATION_S:g} s: tf = {FIG8_DURATION_S / fig8_shortest:.2f} x "
          f"the shortest; the comparators at amax = {limits[h].amax / fig8_a:.1f} x the optimal |a|",
          "assumed: the paper states a distance and time, not the start point"),
-        ("gate move's durations", f"{GATE_DURATION_S:g} s in all, segments in proportion to their "
-         "shortest times: " + ", ".join(f"{d:.3f} s" for d in durations),
+        ("gate move's durations", f"{GATE_DURATION_S:g} s in all, rule \"{DURATION_RULES[0]}\": segments in "
+         "proportion to their shortest times: " + ", ".join(f"{d:.3f} s" for d in durations),
          "assumed: equally demanding segments"),
         ("spare time per gate segment", ", ".join(f"{s:.2f} x" for s in spare) + " the shortest",
          "computed from the rule above"),
@@ -625,6 +621,10 @@ def protocol_table(params=None):
          f"period in the figures, {_STUDY_SUBSTEPS} in the studies", "the paper's 1 ms period"),
         ("torque monitor", f"first-order display filter {MONITOR_FILTER_S * 1e3:g} ms, polled every "
          f"{MONITOR_POLL_S * 1e3:g} ms", "assumed: P0-01 read over RS-485"),
+        ("protocol variants", "jerk time x " + ", x ".join(f"{f:g}" for f in FACTORS)
+         + "; comparators at " + ", ".join(f"{r:g}" for r in COMPARATOR_ACCEL_RATIOS)
+         + " x the optimal |a| (clipped to amax); gate durations " + ", ".join(DURATION_RULES[1:]),
+         "the sensitivity chapter reruns Figs. 8 and 10-12 under each (parameter_sensitivity)"),
     ]
     return tuple(rows)
 

@@ -3,7 +3,9 @@
 
 * :func:`parameter_sensitivity` -- Figs. 8 and 10-12 with each assumed
   parameter of the robot model (and the drives' inertia setting) scaled
-  by +-50 %.
+  by +-50 %, and with the experiments' protocol choices varied: the S
+  curve's jerk time, the comparators' acceleration limit, the gate
+  move's duration rule.
 * :func:`move_sensitivity` -- single-axis moves of other distances,
   durations and velocity limits.
 * :func:`linearisation_error` -- the drives' linear model (averaged
@@ -25,11 +27,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from optaccel.experiments import (
+    DURATION_RULES,
     FIG8_DURATION_S,
     FIG8_END_POSE,
     FIG8_START_POSE,
     FIGURE_AXES,
     GATE_DURATION_S,
+    JERK_TIME_S,
     KINDS,
     SETTLE_S,
     TIE_PCT,
@@ -44,10 +48,18 @@ from optaccel.planner import InfeasibleError, min_time
 from optaccel.simulation import _sample_then_rest, _simulate_jobs
 
 __all__ = [
+    "FACTORS",
     "INERTIA_SETTING",
+    "JERK_TIME",
+    "COMPARATOR_ACCEL",
+    "DURATION_RULE",
+    "PROTOCOL_PATHS",
+    "COMPARATOR_ACCEL_RATIOS",
     "SensitivityCase",
     "SensitivityStudy",
     "parameter_sensitivity",
+    "baseline_cases",
+    "describe_protocol",
     "move_sensitivity",
     "LinearisationCheck",
     "linearisation_error",
@@ -118,44 +130,94 @@ class SensitivityStudy:
         return tuple(c for c in self.cases if c.holds is None)
 
 
-def _figure_jobs(params, inertia_setting=1.0):
-    """Fig. 8's and the gate move's (Figs. 10-12) simulation jobs, for one batch."""
-    axis = FIGURE_AXES["fig8"]
-    start, end_value, limits = _single_axis_move(params, axis, FIG8_START_POSE, FIG8_END_POSE)
-    fig8 = (params, _axis_profiles(params, axis, start, end_value, FIG8_DURATION_S, limits), (axis,),
-            inertia_setting)
-    gate = _gate_plan(params, None, GATE_DURATION_S, KINDS, "segments")
-    return fig8, (params, gate.profiles, AXES, inertia_setting)
+def _figure_jobs(params, inertia_setting=1.0, jerk_time_s=JERK_TIME_S, comparator_accel=None,
+                 duration_rule=None):
+    """Fig. 8's and the gate move's (Figs. 10-12) simulation jobs, for one batch.
+
+    A ``duration_rule`` (of the gate move alone) gives the gate's job only.
+    """
+    protocol = dict(jerk_time_s=jerk_time_s, comparator_accel=comparator_accel)
+    jobs = []
+    if duration_rule is None:
+        axis = FIGURE_AXES["fig8"]
+        start, end_value, limits = _single_axis_move(params, axis, FIG8_START_POSE, FIG8_END_POSE,
+                                                     jerk_time_s=jerk_time_s)
+        jobs.append((params, _axis_profiles(params, axis, start, end_value, FIG8_DURATION_S, limits, **protocol),
+                     (axis,), inertia_setting))
+    gate = _gate_plan(params, None, GATE_DURATION_S, KINDS, "segments",
+                      duration_rule=duration_rule or DURATION_RULES[0], **protocol)
+    return (*jobs, (params, gate.profiles, AXES, inertia_setting))
 
 
-def _skipped_cases(label, note):
+def _skipped_cases(label, note, figures=tuple(FIGURE_AXES)):
     nan = {kind: math.nan for kind in KINDS}
-    return [SensitivityCase(label, figure, axis, dict(nan), note) for figure, axis in FIGURE_AXES.items()]
+    return [SensitivityCase(label, figure, FIGURE_AXES[figure], dict(nan), note) for figure in figures]
 
+
+#: Scale factors of :func:`parameter_sensitivity` (+-50 %).
+FACTORS = (0.5, 1.5)
 
 #: Pseudo-path of :func:`parameter_sensitivity`: the drives' inertia setting (not in the file).
 INERTIA_SETTING = "servo.inertia_setting"
+
+#: Pseudo-path of :func:`parameter_sensitivity`: the S curves' jerk time, scaled by ``factors``.
+JERK_TIME = "protocol.jerk_time_s"
+
+#: Pseudo-path of :func:`parameter_sensitivity`: the comparators' acceleration limit, at
+#: :data:`COMPARATOR_ACCEL_RATIOS`.
+COMPARATOR_ACCEL = "protocol.comparator_accel"
+
+#: Pseudo-path of :func:`parameter_sensitivity`: the gate move's duration rule, each alternative of
+#: :data:`optaccel.experiments.DURATION_RULES`.
+DURATION_RULE = "protocol.duration_rule"
+
+#: The protocol choices :func:`parameter_sensitivity` varies by default.
+PROTOCOL_PATHS = (JERK_TIME, COMPARATOR_ACCEL, DURATION_RULE)
+
+#: The comparators' acceleration limits of the :data:`COMPARATOR_ACCEL` variants, over the optimal
+#: T's ``|a|`` of each move (clipped to ``amax``); the S curve makes every move's time at each.
+COMPARATOR_ACCEL_RATIOS = (1.25, 2.0, 4.0)
 
 #: Link lengths scaled together in :func:`parameter_sensitivity`, keeping ``la ld = lb lc``.
 _LINKED_LENGTHS = {"geometry.la": ("geometry.la", "geometry.lb"),
                    "geometry.lc": ("geometry.lc", "geometry.ld")}
 
 
-def parameter_sensitivity(paths=None, factors=(0.5, 1.5), *, settle_s=SETTLE_S, substeps=2,
+def _variants(path, factors):
+    """``(label, scale of the parameter file, keyword arguments of _figure_jobs)`` of one path."""
+    if path == COMPARATOR_ACCEL:
+        return [(f"{path} = {r:g} x optimal |a|", None, dict(comparator_accel=r)) for r in COMPARATOR_ACCEL_RATIOS]
+    if path == DURATION_RULE:
+        return [(f"{path} = {rule}", None, dict(duration_rule=rule)) for rule in DURATION_RULES[1:]]
+    if path == JERK_TIME:
+        return [(f"{path} x {f:g}", None, dict(jerk_time_s=JERK_TIME_S * f)) for f in factors]
+    if path == INERTIA_SETTING:
+        return [(f"{path} x {f:g}", None, dict(inertia_setting=f)) for f in factors]
+    return [(f"{path} x {f:g}", {p: f for p in _LINKED_LENGTHS.get(path, (path,))}, {}) for f in factors]
+
+
+def parameter_sensitivity(paths=None, factors=FACTORS, *, settle_s=SETTLE_S, substeps=2,
                           progress=None):
-    """Figs. 8 and 10-12 with each assumed parameter scaled.
+    """Figs. 8 and 10-12 with each assumption or protocol choice varied.
 
     Parameters
     ----------
     paths : sequence of str, optional
         Dotted parameter paths; default every one of
-        :func:`optaccel.parameters.assumed_parameters` and
+        :func:`optaccel.parameters.assumed_parameters`,
         :data:`INERTIA_SETTING` (the drives' inertia setting, an assumption
-        of :mod:`optaccel.servo`).  ``geometry.la`` scales ``lb`` with it
+        of :mod:`optaccel.servo`) and the protocol choices
+        :data:`PROTOCOL_PATHS`.  ``geometry.la`` scales ``lb`` with it
         and ``geometry.lc`` scales ``ld`` (the pantograph condition);
         ``geometry.lb`` and ``geometry.ld`` are then not varied alone.
     factors : sequence of float
-        Scale factors, each applied alone.
+        Scale factors, each applied alone, of the parameters, the inertia
+        setting and :data:`JERK_TIME` (the jerk time of
+        :data:`optaccel.experiments.JERK_TIME_S`).  The other protocol
+        choices have their own levels: :data:`COMPARATOR_ACCEL` the
+        comparators at each of :data:`COMPARATOR_ACCEL_RATIOS` times the
+        optimal T's ``|a|`` (instead of ``amax``), :data:`DURATION_RULE`
+        each alternative rule of :data:`optaccel.experiments.DURATION_RULES`.
     settle_s, substeps : float, int
         As for :func:`optaccel.experiments.gate_move` (two points per period suffice for peaks).
     progress : callable, optional
@@ -164,39 +226,109 @@ def parameter_sensitivity(paths=None, factors=(0.5, 1.5), *, settle_s=SETTLE_S, 
     Returns
     -------
     SensitivityStudy
-        Four cases per variant; a variant the parameter loader rejects
-        (e.g. a point out of reach) or a profile that becomes infeasible is
-        kept, with NaN peaks and the reason in ``note``.
+        Four cases per variant (three, Figs. 10-12, for a duration rule:
+        Fig. 8 has none), labelled with what was varied, e.g.
+        ``"bodies.payload_mass x 1.5"``, ``"protocol.jerk_time_s x 0.5"``,
+        ``"protocol.comparator_accel = 2 x optimal |a|"``,
+        ``"protocol.duration_rule = equal-spare"``; a variant the parameter
+        loader rejects (e.g. a point out of reach) or a profile that
+        becomes infeasible is kept, with NaN peaks and the reason in
+        ``note``.
     """
     if paths is None:
         paths = [p for p in assumed_parameters() if p not in ("geometry.lb", "geometry.ld")]
-        paths.append(INERTIA_SETTING)
-    variants = []                         # (label, the two jobs or None, the reason)
-    for path in paths:
-        for factor in factors:
-            label = f"{path} x {factor:g}"
-            try:
-                if path == INERTIA_SETTING:
-                    jobs = _figure_jobs(load_parameters(), factor)
-                else:
-                    scale = {p: factor for p in _LINKED_LENGTHS.get(path, (path,))}
-                    jobs = _figure_jobs(load_parameters(scale=scale))
-                variants.append((label, jobs, None))
-            except (ValueError, InfeasibleError) as error:
-                variants.append((label, None, str(error)))
-            if progress is not None:
-                progress()
-    # every variant's Fig. 8 and gate move in one batch (jobs of one width share a batch)
-    jobs = [job for _, pair, _ in variants if pair is not None for job in pair]
-    peaks = iter(_simulate_jobs(jobs, settle_s=settle_s, substeps=substeps, histories=False))
-    cases = []
-    for label, pair, reason in variants:
-        if pair is None:
-            cases.extend(_skipped_cases(label, reason))
+        paths += [INERTIA_SETTING, *PROTOCOL_PATHS]
+    return _run_variants([v for path in paths for v in _variants(path, factors)], settle_s, substeps, progress)
+
+
+def baseline_cases(*, settle_s=SETTLE_S, substeps=2):
+    """Figs. 8 and 10-12 at the book's parameters and protocol.
+
+    Parameters
+    ----------
+    settle_s, substeps : float, int
+        As for :func:`parameter_sensitivity`, to compare with its cases.
+
+    Returns
+    -------
+    SensitivityStudy
+        Four cases labelled ``"book protocol"``.
+    """
+    return _run_variants([("book protocol", None, {})], settle_s, substeps, None)
+
+
+def describe_protocol(study, baseline):
+    """The protocol variants beside the book's protocol, as text.
+
+    Parameters
+    ----------
+    study : SensitivityStudy
+        From :func:`parameter_sensitivity`; its cases of
+        :data:`PROTOCOL_PATHS` are described.
+    baseline : SensitivityStudy
+        From :func:`baseline_cases`, with the same ``settle_s`` and
+        ``substeps``.
+
+    Returns
+    -------
+    str
+        A table, one line per case: the peaks by kind [% of rated], the
+        optimal T's lead over the next profile (``margin_pct``) and its
+        change from the book's protocol [points]; then one line per
+        protocol choice: in how many cases the optimal T has the lowest
+        peak, and the range of the lead and of its change.
+    """
+    base = {case.figure: case for case in baseline.cases}
+    lines = [f"{'variant':46s}{'figure':>7s}" + "".join(f"{kind:>14s}" for kind in KINDS)
+             + f"{'lead':>8s}{'change':>8s}"]
+
+    def row(case):
+        change = case.margin_pct - base[case.figure].margin_pct
+        return (f"{case.label:46s}{case.figure:>7s}" + "".join(f"{case.peak_torque_pct[k]:14.2f}" for k in KINDS)
+                + f"{case.margin_pct:8.2f}{change:+8.2f}")
+
+    lines += [row(case) for case in baseline.cases]
+    groups = {path: [c for c in study.cases if c.label.startswith(path)] for path in PROTOCOL_PATHS}
+    groups = {path: cases for path, cases in groups.items() if cases}
+    lines += [row(case) for cases in groups.values() for case in cases]
+    for path, cases in groups.items():
+        compared = [c for c in cases if c.holds is not None]
+        if not compared:
+            lines.append(f"{path}: no case compared")
             continue
-        fig8, gate = next(peaks), next(peaks)
-        for figure, axis in FIGURE_AXES.items():
-            source = fig8 if figure == "fig8" else gate
+        leads = [c.margin_pct for c in compared]
+        changes = [c.margin_pct - base[c.figure].margin_pct for c in compared]
+        worst = compared[int(np.argmin(changes))]
+        lines.append(f"{path}: the optimal T has the lowest peak in {sum(c.holds for c in compared)} of "
+                     f"{len(compared)} cases; lead {min(leads):.2f} to {max(leads):.2f} points, "
+                     f"{min(changes):+.2f} to {max(changes):+.2f} from the book's protocol "
+                     f"(largest drop: {worst.label}, {worst.figure})")
+    return "\n".join(lines)
+
+
+def _run_variants(variants, settle_s, substeps, progress):
+    """The :class:`SensitivityStudy` of ``(label, scale, options)`` variants (see :func:`_variants`)."""
+    runs = []                             # (label, figures, their jobs or None, the reason)
+    for label, scale, options in variants:
+        figures = tuple(FIGURE_AXES)[1:] if "duration_rule" in options else tuple(FIGURE_AXES)
+        try:
+            runs.append((label, figures, _figure_jobs(load_parameters(scale=scale), **options), None))
+        except (ValueError, InfeasibleError) as error:
+            runs.append((label, figures, None, str(error)))
+        if progress is not None:
+            progress()
+    # every variant's Fig. 8 and gate move in one batch (jobs of one width share a batch)
+    peaks = iter(_simulate_jobs([job for _, _, jobs, _ in runs if jobs is not None for job in jobs],
+                                settle_s=settle_s, substeps=substeps, histories=False))
+    cases = []
+    for label, figures, jobs, reason in runs:
+        if jobs is None:
+            cases.extend(_skipped_cases(label, reason, figures))
+            continue
+        by_job = [next(peaks) for _ in jobs]     # Fig. 8's (unless a duration rule), then the gate's
+        for figure in figures:
+            source = by_job[0] if figure == "fig8" else by_job[-1]
+            axis = FIGURE_AXES[figure]
             peak = {kind: by_axis[axis] for kind, by_axis in source.items()}
             cases.append(SensitivityCase(label, figure, axis, peak))
     return SensitivityStudy(tuple(cases))
