@@ -56,11 +56,13 @@ def test_numbered_parts_and_required_pages():
 def test_config_executes_and_serves_math_offline():
     """Check every notebook runs at each build, the offline MathJax extension, bibliography, launch buttons."""
     # the cache is made fresh by `make book` (removed, then filled by running every notebook), so
-    # "cache" mode executes every notebook at every build, two at a time
+    # "cache" mode executes every notebook at every build, one per core
     assert CONFIG["execute"]["execute_notebooks"] == "cache"
     assert CONFIG["execute"]["cache"] == "_build/.jupyter_cache"
     book = (ROOT / "Makefile").read_text().split("\nbook:")[1].split("\n\n")[0]
-    assert "rm -rf" in book and "$(CACHE)" in book and "jcache project -p $(CACHE) execute" in book, book
+    assert "rm -rf" in book and "$(CACHE)" in book and "tools/execute_notebooks.py --cache $(CACHE)" in book, book
+    # every notebook but 43_speed runs before the build, the long ones first
+    assert "grep -v 43_speed" in book and "$(LONG_NOTEBOOKS:%=notebooks/%.ipynb)" in book, book
     assert "offline_mathjax" in CONFIG["sphinx"]["local_extensions"]
     assert CONFIG["bibtex_bibfiles"] and CONFIG["only_build_toc_files"] is True
     assert CONFIG["launch_buttons"]["binderhub_url"] and CONFIG["launch_buttons"]["colab_url"]
