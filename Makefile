@@ -32,11 +32,14 @@ $(STAMP): requirements.lock pyproject.toml tools/ipython_kernel_config.py
 # as many at a time as there are cores, the long ones first (LONG_NOTEBOOKS), into a jupyter-cache
 # made fresh for this build; Sphinx then takes their outputs. 43_speed is left to the build itself,
 # which runs it alone, so that its timings see a quiet machine.
+# A study shown on several pages (the protocol study, the errata, the stratified LP check) is
+# computed once per build and shared through SHARED (optaccel.buildcache), made fresh each time.
 CACHE := _build/.jupyter_cache
-LONG_NOTEBOOKS := 34_sensitivity 36_protocol report 33_gate_move errata concordance
+SHARED := _build/.optaccel_shared
+LONG_NOTEBOOKS := 34_sensitivity 36_protocol report errata 33_gate_move concordance
 book: $(STAMP)
-	rm -rf _build/html _build/.doctrees _build/jupyter_execute $(CACHE)
-	$(BIN)/python tools/execute_notebooks.py --cache $(CACHE) --timeout 300 \
+	rm -rf _build/html _build/.doctrees _build/jupyter_execute $(CACHE) $(SHARED)
+	OPTACCEL_BUILD_CACHE=$(abspath $(SHARED)) $(BIN)/python tools/execute_notebooks.py --cache $(CACHE) --timeout 300 \
 	  $(LONG_NOTEBOOKS:%=notebooks/%.ipynb) $$(ls notebooks/*.ipynb | grep -v 43_speed)
 	$(BIN)/jupyter-book build . -W -n --keep-going
 

@@ -40,7 +40,8 @@ how to work on them):
   :mod:`~optaccel.benchmark`;
 * output -- :mod:`~optaccel.figures` (one function per paper figure),
   :mod:`~optaccel.tables` (HTML tables), :mod:`~optaccel.cli` (the
-  ``optaccel`` command).
+  ``optaccel`` command), :mod:`~optaccel.buildcache` (a study computed
+  once per book build for the pages that show it).
 """
 
 from optaccel import paper as paper  # re-exported: optaccel.paper.plan_as_printed, as documented

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linprog
 
+from optaccel.buildcache import shared
 from optaccel.planner import _check_move, plan, plan_batch
 from optaccel.sampling import random_moves
 
@@ -275,6 +276,7 @@ class LPCheck:
         return self.complete and self.below == 0
 
 
+@shared("lp_check")
 def lp_check(moves_per_stratum=MOVES_PER_STRATUM, *, seed=CHECK_SEED, intervals=CHECK_INTERVALS,
              draws=20_000):
     """The planner's ``|a|`` against the linear program, by shape of move.

@@ -41,6 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.signal import lfilter
 
+from optaccel.buildcache import shared
 from optaccel.comparators import time_optimal_s_curve
 from optaccel.dynamics import reflected_inertia
 from optaccel.experiments import (
@@ -336,6 +337,7 @@ def _simulate_profiles(params, axis, profiles_by_label, *, substeps, inertia_set
                             inertia_setting=inertia_setting)[0]
 
 
+@shared("protocol_study")
 def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTANCE_FRACTIONS,
                    duration_ratios=DURATION_RATIOS, substeps=_STUDY_SUBSTEPS):
     """The torque claim over axes, distances, durations and comparators.

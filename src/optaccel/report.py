@@ -105,8 +105,11 @@ def claims(params=None):
         In the order of the paper: optimality, the printed procedure, the
         arm's geometry, the dynamics, Fig. 8, Figs. 9-12, the conclusion.
     """
+    # with the default model, the studies are called with their defaults: within a book build
+    # the chapters that show them and this report then share one computation (optaccel.buildcache)
+    default_model = params is None
     params = load_parameters() if params is None else params
-    least = least_acceleration_claim(optimality.lp_check(LP_MOVES, seed=LP_SEED))
+    least = least_acceleration_claim(optimality.lp_check())
     verdicts = {record.equation: record.verdict for record in errata()}
     gate = experiments.gate_move(params)
     share = _velocity_term_share(params, gate)
@@ -115,7 +118,7 @@ def claims(params=None):
     group = {axis: gate.peak_torque_pct(axis) for axis in ("waist", "horizontal", "vertical")}
     curve = experiments.gate_move(params, reading="curve")
     curve_group = {axis: curve.peak_torque_pct(axis) for axis in ("waist", "horizontal", "vertical")}
-    study = protocol.protocol_study(params)
+    study = protocol.protocol_study() if default_model else protocol.protocol_study(params)
     return (
         least,
         printed_procedure_claim(paper.compare_with_corrected(), least.status != "not reproduced",

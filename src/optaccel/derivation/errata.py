@@ -33,6 +33,7 @@ from functools import lru_cache
 import sympy as sp
 from sympy.parsing.sympy_parser import parse_expr
 
+from optaccel.buildcache import shared
 from optaccel.derivation import arm, profile
 
 __all__ = ["Erratum", "errata", "agree", "VERDICTS", "PRINTED", "printed_equation",
@@ -323,6 +324,7 @@ def _printed_phase_states_agree():
                for x, y in zip(pair, derived, strict=True))
 
 
+@shared("errata")
 @lru_cache(maxsize=None)
 def errata():
     """One record per printed equation 1-15, in order.
