@@ -57,7 +57,6 @@ import math
 
 import numpy as np
 from ruckig import RuckigError
-from scipy.optimize import linprog
 from scipy.sparse import coo_matrix
 
 from optaccel.comparators import _check_jerk, s_curve, time_optimal_s_curve
@@ -364,6 +363,8 @@ def lp_min_peak_acceleration_jerk(theta0, thetaf, tf, *, vmax, amax, jmax, v0=0.
     bounds[peak - 1] = (thetaf - theta0, thetaf - theta0)  # p_N
     cost = np.zeros(4 * n + 1)
     cost[peak] = 1.0
+    from scipy.optimize import linprog  # imported on first use (scipy.optimize: 0.9 s)
+
     result = linprog(cost, A_ub=a_ub, b_ub=np.zeros(2 * (n - 1)), A_eq=a_eq, b_eq=b_eq,
                      bounds=bounds, method="highs")
     if result.status == 2:

@@ -24,7 +24,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import linprog
 
 from optaccel.buildcache import shared
 from optaccel.planner import _check_move, plan, plan_batch
@@ -116,6 +115,7 @@ def lp_min_peak_acceleration(theta0, thetaf, tf, *, vmax, v0=0.0, vf=0.0, interv
     tf``: HiGHS's tolerances are absolute, and in a move's own units a
     short move (``tf = 8 ms``) would put the minimum 2e-5 below the true one.
     """
+    from scipy.optimize import linprog  # imported on first use (scipy.optimize: 0.9 s)
     theta0, thetaf, tf, vmax, _, v0, vf = _check_move(theta0, thetaf, tf, vmax, 1.0, v0, vf)
     if int(intervals) != intervals or intervals < 2:
         raise ValueError(f"intervals must be an integer >= 2, got {intervals!r}")

@@ -100,7 +100,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import control as ct
 import numpy as np
 import scipy.sparse
 from scipy.sparse import _sparsetools  # the CSR kernel y += A x, without a temporary per step
@@ -272,6 +271,7 @@ def closed_loop(tuning, plant_inertia_kgm2=None):
         minus motor position) and ``motor_speed`` [rad/s]; states
         :data:`STATES` (the integral is of the speed error, in rad).
     """
+    import control as ct  # imported on first use: python-control takes 2 s to import
     command = ct.ss(0.0, 1.0, 1.0, 0.0, inputs=["command_acceleration"], outputs=["command_speed"],
                     name="command")
     # d/dt (position command - motor position) = command speed - motor speed
@@ -460,6 +460,7 @@ def simulate_axes(tunings, planned_position_rad, planned_acceleration_rad_s2, lo
         One per tuning, at the given times; each axis starts at rest in
         equilibrium with its initial load.
     """
+    import control as ct  # imported on first use: python-control takes 2 s to import
     tunings = tuple(tunings)
     arrays = [np.asarray(x, dtype=float) for x in
               (planned_position_rad, planned_acceleration_rad_s2, load_torque_nm)]

@@ -56,7 +56,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from optaccel.profiles import _sample_times
 
@@ -448,6 +447,8 @@ def _solve(bounds, caps, grid_points, tf, start_rate, end_rate, estimate, *, sho
         return torque, upper
     # the bound holds at a lower speed too: blend toward the slowest motion to last tf
     blend = lambda w: _duration(w * upper + (1.0 - w) * lower, grid_points) - tf  # noqa: E731
+    from scipy.optimize import brentq  # imported on first use (scipy.optimize: 0.9 s)
+
     weight = brentq(blend, 1e-12, 1.0, rtol=1e-14)
     return torque, weight * upper + (1.0 - weight) * lower
 
@@ -477,6 +478,8 @@ def _root(log_ratio, estimate):
     Brent's method to :data:`TORQUE_RTOL`; returns the feasible end
     (``log_ratio <= 0``).
     """
+    from scipy.optimize import brentq  # imported on first use (scipy.optimize: 0.9 s)
+
     x = math.log(estimate)
     y = log_ratio(estimate)
     step = 1.0
