@@ -429,6 +429,15 @@ class _Arm:
                                       ((p, p), (p, r), (r, r), (s, s), (s, t), (t, t))),
                                     float(np.dot(mass, s)), float(np.dot(mass, t)))
         za, xc = q[..., 1], q[..., 2]
+        shape = za.shape
+        if za.size > 1 and all(np.all(x == x.flat[0]) for x in (za, xc, qd[..., 1], qd[..., 2])):
+            # the arm's state is the same at every sample (the waist or the gripper moving
+            # alone): the arm's data of one sample, broadcast (read-only) to all
+            self.__init__(params, q.reshape(-1, 4)[:1], qd.reshape(-1, 4)[:1])
+            for name, value in vars(self).items():
+                if isinstance(value, np.ndarray):
+                    setattr(self, name, np.broadcast_to(value.reshape(()), shape))
+            return
         alpha, beta = arm_angles(params, za, xc)
         sa, ca, sb, cb = np.sin(alpha), np.cos(alpha), np.sin(beta), np.cos(beta)
         self.sa, self.ca, self.sb, self.cb = sa, ca, sb, cb
