@@ -33,7 +33,8 @@ how to work on them):
 * the robot -- :mod:`~optaccel.parameters` (the parameter file),
   :mod:`~optaccel.kinematics`, :mod:`~optaccel.dynamics`,
   :mod:`~optaccel.servo` (the drives, python-control);
-* studies -- :mod:`~optaccel.experiments` (Figs. 8-12),
+* studies -- :mod:`~optaccel.limits` (the joints' planning limits, and
+  each profile planned under them), :mod:`~optaccel.experiments` (Figs. 8-12),
   :mod:`~optaccel.sensitivity`, :mod:`~optaccel.tradeoffs` (costs beyond
   the torque peak), :mod:`~optaccel.report` (the reproduction report),
   :mod:`~optaccel.sampling` (seeded random moves),

@@ -734,6 +734,7 @@ def book_moves_as_printed(params=None):
     """
     # imported here: the experiments pull in the simulation, which plain planning does not need
     from optaccel import experiments
+    from optaccel.limits import axis_limits
     from optaccel.parameters import AXES, load_parameters
 
     params = load_parameters() if params is None else params
@@ -743,7 +744,7 @@ def book_moves_as_printed(params=None):
     labels = [f"Fig. 8 {axis}"]
     moves = [dict(theta0=start[AXES.index(axis)], thetaf=end_value, tf=experiments.FIG8_DURATION_S,
                   vmax=limits.vmax, amax=limits.amax, v0=0.0, vf=0.0)]
-    limits = experiments.axis_limits(params)
+    limits = axis_limits(params)
     joints = experiments._gate_joints(params, np.array(params.required_points, dtype=float))
     _, _, segments = experiments._segment_moves(joints, limits, experiments.GATE_DURATION_S)
     for i, segment in enumerate(segments, start=1):

@@ -50,18 +50,15 @@ from optaccel.experiments import (
     FIG8_END_POSE,
     FIG8_START_POSE,
     GATE_DURATION_S,
-    JERK_TIME_S,
     KINDS,
     SETTLE_S,
     SUBSTEPS,
     TIE_PCT,
-    axis_limits,
-    comparator_limits,
-    plan_profile,
     segment_durations,
     via_velocities,
 )
 from optaccel.kinematics import inverse_kinematics
+from optaccel.limits import JERK_TIME_S, axis_limits, comparator_limits, plan_profile
 from optaccel.optimality import lp_min_peak_acceleration
 from optaccel.parameters import AXES, load_parameters
 from optaccel.planner import InfeasibleError, min_time, plan
@@ -305,7 +302,7 @@ def _accel_ratios(s_min, top):
 def _profiles(kind, start, end, tf, limits, column, column_limits):
     """Four joint profiles: ``kind`` on ``column`` within ``column_limits``, the others at rest.
 
-    ``column_limits``: the comparators' (:func:`optaccel.experiments.comparator_limits`)
+    ``column_limits``: the comparators' (:func:`optaccel.limits.comparator_limits`)
     or, for the optimal T, the axis's.
     """
     return tuple(plan_profile(kind, start[k], end[k], tf, column_limits) if k == column

@@ -33,16 +33,15 @@ from optaccel.experiments import (
     FIG8_START_POSE,
     FIGURE_AXES,
     GATE_DURATION_S,
-    JERK_TIME_S,
     KINDS,
     SETTLE_S,
     TIE_PCT,
     _axis_profiles,
     _gate_plan,
     _single_axis_move,
-    axis_limits,
 )
 from optaccel.kinematics import inverse_kinematics
+from optaccel.limits import JERK_TIME_S, axis_limits
 from optaccel.parameters import AXES, assumed_parameters, load_parameters
 from optaccel.planner import InfeasibleError, min_time
 from optaccel.simulation import _sample_then_rest, _simulate_jobs
@@ -213,7 +212,7 @@ def parameter_sensitivity(paths=None, factors=FACTORS, *, settle_s=SETTLE_S, sub
     factors : sequence of float
         Scale factors, each applied alone, of the parameters, the inertia
         setting and :data:`JERK_TIME` (the jerk time of
-        :data:`optaccel.experiments.JERK_TIME_S`).  The other protocol
+        :data:`optaccel.limits.JERK_TIME_S`).  The other protocol
         choices have their own levels: :data:`COMPARATOR_ACCEL` the
         comparators at each of :data:`COMPARATOR_ACCEL_RATIOS` times the
         optimal T's ``|a|`` (instead of ``amax``), :data:`DURATION_RULE`
@@ -351,7 +350,7 @@ def move_sensitivity(params=None, *, axes=("horizontal", "waist", "vertical"),
     duration_ratios : sequence of float
         ``tf`` over the move's shortest feasible time (:func:`optaccel.planner.min_time`).
     vmax_fractions : sequence of float
-        Velocity limit as a fraction of :func:`optaccel.experiments.axis_limits`' ``vmax``.
+        Velocity limit as a fraction of :func:`optaccel.limits.axis_limits`' ``vmax``.
     settle_s, substeps : float, int
         As for :func:`optaccel.experiments.single_axis`.
 
@@ -459,7 +458,7 @@ def linearisation_error(params=None, *, axes=("horizontal", "waist", "vertical")
     import control as ct
 
     from optaccel.dynamics import gravity_torque, reflected_inertia, transmission_ratios
-    from optaccel.experiments import plan_profile
+    from optaccel.limits import plan_profile
     from optaccel.servo import drive_tunings, plant_inertia, reference_commands, simulate_batch
 
     params = load_parameters() if params is None else params

@@ -420,7 +420,7 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
     params : RobotParameters, optional
         Default :func:`optaccel.parameters.load_parameters`.
     limits : sequence of AxisLimits, optional
-        Default :func:`optaccel.experiments.axis_limits` of ``params``.
+        Default :func:`optaccel.limits.axis_limits` of ``params``.
     samples : int
         Sample times over ``tf`` for the torque.
 
@@ -432,7 +432,7 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
         (full acceleration, velocity reduced to end at ``tf``).
     """
     from optaccel.dynamics import inverse_dynamics
-    from optaccel.experiments import axis_limits
+    from optaccel.limits import axis_limits
     from optaccel.parameters import load_parameters
 
     params = load_parameters() if params is None else params
@@ -579,7 +579,7 @@ def synchronisation_study(count, *, seed=0, params=None, slack=(1.0, 2.0), sampl
     -------
     SynchronisationStudy
     """
-    from optaccel.experiments import axis_limits
+    from optaccel.limits import axis_limits
     from optaccel.parameters import load_parameters
 
     params = load_parameters() if params is None else params
