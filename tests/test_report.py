@@ -218,3 +218,19 @@ def test_report_numbers_come_from_the_studies(claims, params):
         in claims[1].result
     peaks = experiments.single_axis(params).peak_torque_pct()
     assert claims[4].result == "Simulated peaks: " + ", ".join(f"{k} {v:.1f} %" for k, v in peaks.items()) + "."
+
+
+def test_conclusion_note_is_computed_from_the_study_and_the_causes():
+    """Check claim 7's note: the smallest-limit sentence and the causes' counts come from the evidence."""
+    study = _study((5.0, -1.0, 3.0), (True, False, True))
+    failing = [case for case in study.cases if case.holds is False]
+    causes = tuple(protocol.FailureCause(case=case, margin_pct={"as simulated": case.margin_pct,
+                                                                "inertia setting at the pose": 2.0,
+                                                                "no torque feed-forward": -3.0},
+                                         inertia_ratio=0.6) for case in failing)
+    note = report.conclusion_claim(study, causes).note
+    # every case is its own move here, all at the same limit: each is the move's smallest-limit case
+    assert "lowest peak in 2 of 3 moves, by -1.0 to 5.0 points" in note, note
+    assert ("Of the 1 failing cases, removing one cause restores the ordering in: "
+            "'inertia setting at the pose' 1, 'no torque feed-forward' 0.") in note, note
+    assert "removing one cause" not in report.conclusion_claim(study).note

@@ -79,6 +79,7 @@ __all__ = [
     "protocol_study",
     "monitor_peak",
     "explain_failures",
+    "failure_causes",
     "protocol_table",
     "TheoremRow",
     "theorem_check",
@@ -238,6 +239,20 @@ class ProtocolStudy:
     def clear_failures(self):
         """The failures whose margin exceeds :attr:`timing_resolution_pct`."""
         return tuple(c for c in self.failures if c.margin_pct < -self.timing_resolution_pct)
+
+    @property
+    def at_smallest_limit(self):
+        """Per move, the compared case of the smallest comparator limit at which every kind exists.
+
+        One case per ``(axis, distance_fraction, duration_ratio)``: the
+        comparators at the least acceleration with which both still make
+        ``tf`` (the grid's nearest above the S curve's minimum).
+        """
+        groups = {}
+        for case in self.compared:
+            if all(math.isfinite(v) for v in case.peak_torque_pct.values()):
+                groups.setdefault((case.axis, case.distance_fraction, case.duration_ratio), []).append(case)
+        return tuple(min(cases, key=lambda c: c.accel_ratio) for cases in groups.values())
 
     def duration_threshold(self, axis=None, *, at_amax=False):
         """Largest duration ratio of the grid at which the claim fails.
@@ -541,6 +556,28 @@ def explain_failures(study, params=None, *, limit=None, substeps=_STUDY_SUBSTEPS
     return tuple(out)
 
 
+@shared("failure_causes")
+def failure_causes(params=None):
+    """:func:`explain_failures` of every failing case of :func:`protocol_study`.
+
+    Parameters
+    ----------
+    params : RobotParameters, optional
+        Default :func:`optaccel.parameters.load_parameters`; both studies
+        use it.
+
+    Returns
+    -------
+    tuple of FailureCause
+        As :func:`explain_failures`; with the default model, computed once
+        per book build for the pages that show it
+        (:mod:`optaccel.buildcache`).
+    """
+    if params is None:
+        return explain_failures(protocol_study())
+    return explain_failures(protocol_study(params), params)
+
+
 def _feedback_peaks(params, axes, labelled, substeps):
     """Peak of the torque minus its feed-forward part (through the current loop), by label, per move."""
     tunings = drive_tunings(params)
@@ -799,8 +836,7 @@ def summary(study, causes=()):
     for case in compared:
         groups.setdefault((case.axis, case.distance_fraction, case.duration_ratio), []).append(case)
     paper = [c for c in compared if c.at_amax]
-    lowest = [min(both, key=lambda c: c.accel_ratio) for cases in groups.values()
-              if (both := [c for c in cases if all(math.isfinite(v) for v in c.peak_torque_pct.values())])]
+    lowest = study.at_smallest_limit
     gaps = [c.margin_pct for c in paper]
     growing = sum(all(b.margin_pct >= a.margin_pct - 1e-6 for a, b in zip(cases, cases[1:], strict=False))
                   for cases in groups.values())

@@ -119,6 +119,7 @@ def claims(params=None):
     curve = experiments.gate_move(params, reading="curve")
     curve_group = {axis: curve.peak_torque_pct(axis) for axis in ("waist", "horizontal", "vertical")}
     study = protocol.protocol_study() if default_model else protocol.protocol_study(params)
+    causes = protocol.failure_causes() if default_model else protocol.explain_failures(study, params)
     return (
         least,
         printed_procedure_claim(paper.compare_with_corrected(), least.status != "not reproduced",
@@ -127,7 +128,7 @@ def claims(params=None):
         dynamics_claim(verdicts["4"], float(share[worst]), AXES[worst]),
         single_axis_claim(single.peak_torque_pct()),
         axis_group_claim(group, gate.max_via_point_error_mm, curve_group),
-        conclusion_claim(study),
+        conclusion_claim(study, causes),
     )
 
 
@@ -345,7 +346,7 @@ def axis_group_claim(group, via_error_mm, curve_group=None):
         "through the points (the tool passes them); see the chapter on the axis group.")
 
 
-def conclusion_claim(study):
+def conclusion_claim(study, causes=()):
     """Claim 7 (conclusion): the optimal T makes the best use of the drives.
 
     Parameters
@@ -353,6 +354,9 @@ def conclusion_claim(study):
     study : optaccel.protocol.ProtocolStudy
         The protocol study: every moving axis, distances, durations and
         the comparators' acceleration limit.
+    causes : sequence of optaccel.protocol.FailureCause, optional
+        :func:`optaccel.protocol.explain_failures` of the study's failing
+        cases, for the note's sentence on what restores the ordering.
 
     Returns
     -------
@@ -374,10 +378,23 @@ def conclusion_claim(study):
         f"acceleration (protocol chapter); {len(study.clear_failures)} fail by more than the simulation's "
         f"timing resolution ({study.timing_resolution_pct:.1f} points).",
         _share_status(len(compared) - len(study.failures), len(compared)),
-        "The size of the gap is set by the comparators' acceleration and the spare time; with the comparators "
-        "at their smallest feasible acceleration the profiles differ little, and the ordering fails where the "
-        "drive's inertia setting is far from the pose's inertia (protocol chapter). The optimal curve also "
-        "costs more energy and tracks worse (chapter 'The trade-off').")
+        _conclusion_note(study, causes))
+
+
+def _conclusion_note(study, causes):
+    """Claim 7's note: the gap's dependence on the protocol, and the checked causes, from the evidence."""
+    lowest = study.at_smallest_limit
+    note = ("The size of the gap is set by the comparators' acceleration and the spare time (protocol chapter)"
+            + (f": with the comparators at their smallest feasible acceleration the optimal T has the lowest "
+               f"peak in {sum(bool(c.holds) for c in lowest)} of {len(lowest)} moves, by "
+               f"{min(c.margin_pct for c in lowest):.1f} to {max(c.margin_pct for c in lowest):.1f} points"
+               if lowest else "") + ". ")
+    if causes:
+        names = [name for name in causes[0].margin_pct if name != "as simulated"]
+        restored = ", ".join(f"'{name}' {sum(name in c.restored_by for c in causes)}" for name in names)
+        note += (f"Of the {len(causes)} failing cases, removing one cause restores the ordering in: "
+                 f"{restored}. ")
+    return note + "The optimal curve also costs more energy and tracks worse (chapter 'The trade-off')."
 
 
 def _share_status(held, compared):
