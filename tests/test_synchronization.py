@@ -225,3 +225,18 @@ def test_study_time_has_the_least_acceleration(params):
     straight = [c.shape_deviation[0] < 1e-9 for c in study.comparisons]
     case_a = [c.tf >= case_a_duration(c.theta0, c.thetaf, vmax=[lim.vmax for lim in limits]) for c in study.comparisons]
     assert straight == case_a
+
+
+def test_peak_torque_does_not_depend_on_rounding_at_switches_and_ends():
+    """Check a move's peak torques agree for tf one float apart (switches and ends sampled one-sided).
+
+    Sampled at t = tf exactly, the end velocity is zero up to rounding and its Coulomb friction
+    sign(qd) came and went by chance (a 5.6-point jump on the vertical axis of this move).
+    """
+    theta0 = np.array([2.54283068, 0.35692085, 0.23527116, -0.89075952])
+    thetaf = np.array([-0.49641746, 0.1532379, 0.36949987, 2.98974072])
+    tf = 4.298614575932126
+    peaks = [compare_synchronisation(theta0, thetaf, duration, samples=201).peak_torque_pct
+             for duration in (np.nextafter(tf, 0.0), tf, np.nextafter(tf, np.inf))]
+    for other in peaks[1:]:
+        np.testing.assert_allclose(other, peaks[0], rtol=0, atol=1e-6, err_msg=f"{theta0} -> {thetaf} in {tf} s")

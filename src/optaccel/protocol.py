@@ -242,7 +242,7 @@ class ProtocolStudy:
 
     @property
     def at_smallest_limit(self):
-        """Per move, the compared case of the smallest comparator limit at which every kind exists.
+        """Per move, the case at the smallest limit at which every kind exists.
 
         One case per ``(axis, distance_fraction, duration_ratio)``: the
         comparators at the least acceleration with which both still make
@@ -558,7 +558,9 @@ def explain_failures(study, params=None, *, limit=None, substeps=_STUDY_SUBSTEPS
 
 @shared("failure_causes")
 def failure_causes(params=None):
-    """:func:`explain_failures` of every failing case of :func:`protocol_study`.
+    """The failing cases of :func:`protocol_study` explained.
+
+    :func:`explain_failures` of every failing case.
 
     Parameters
     ----------

@@ -343,7 +343,8 @@ class SynchronisationComparison:
         Largest ``|joint acceleration|`` [rad/s^2 or m/s^2].
     peak_torque_pct : ndarray, shape (4, 4)
         Largest ``|motor torque|`` of the planned motion (rigid-body
-        inverse dynamics with friction, no drive simulation), % of rated.
+        inverse dynamics with friction, no drive simulation), % of rated;
+        at an acceleration switch, the larger of its two one-sided values.
     shape_deviation : ndarray, shape (4,)
         :func:`shape_deviation` of each rule's profiles: 0 for a straight
         joint path.
@@ -422,7 +423,10 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
     limits : sequence of AxisLimits, optional
         Default :func:`optaccel.limits.axis_limits` of ``params``.
     samples : int
-        Sample times over ``tf`` for the torque.
+        Sample times over ``tf`` for the torque; the switch times of every
+        axis's acceleration are added, each from both sides (the torque
+        jumps there), and the ends are taken inside the move (module
+        function ``_with_switches``).
 
     Returns
     -------
@@ -449,10 +453,11 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
     for name in ("Time", "Phase"):
         plans[f"ruckig_{name.lower()}"] = _ruckig_profiles(theta0, thetaf, tf, vmax, amax, name)
     rated = np.array([axis.motor.rated_torque_nm for axis in params.axes])
-    t = np.linspace(0.0, tf, int(samples))
+    grid = np.linspace(0.0, tf, int(samples))
     speed, accel, torque, deviation = [], [], [], []
     for strategy in COMPARED:
         profiles = plans[strategy]
+        t = _with_switches(grid, profiles)
         q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*(p.sample(t) for p in profiles), strict=True))
         speed.append([p.peak_velocity for p in profiles])
         accel.append([p.peak_acceleration for p in profiles])
@@ -556,6 +561,29 @@ class SynchronisationStudy:
         ndarray, shape (4,)
         """
         return np.mean(self._stack("shape_deviation") <= tolerance, axis=0)
+
+
+#: Where the torque's sampling starts and ends, as a fraction of ``tf`` inside the move.
+_END_INSET = 1e-9
+
+
+def _with_switches(grid, profiles):
+    """Sample times for a peak torque: the grid, every acceleration switch from both sides.
+
+    A profile sampled at a switch time gives the phase that starts there; one
+    float earlier it gives the phase that ends there, at the same state: the
+    torque's two one-sided values, which a grid point falling on the switch
+    would otherwise pick between by rounding.  The ends are moved inside the
+    move by ``_END_INSET * tf``: at rest the Coulomb friction ``sign(qd)`` is
+    zero, and the end velocity, zero up to rounding, would add or drop it
+    by chance; just inside, every moving joint has its friction.
+    """
+    duration = grid[-1]
+    inset = _END_INSET * duration
+    switches = np.array([s for p in profiles for s in (getattr(p, "t1", None), getattr(p, "t2", None))
+                         if s is not None and inset < s < duration - inset])
+    times = np.concatenate([grid[1:-1], [inset, duration - inset], switches, np.nextafter(switches, -np.inf)])
+    return np.unique(times)
 
 
 def synchronisation_study(count, *, seed=0, params=None, slack=(1.0, 2.0), samples=401):
