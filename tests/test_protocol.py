@@ -74,11 +74,18 @@ def test_study_grid_and_statuses(small_study, params):
         assert accel[-1] == pytest.approx(top, rel=1e-12), (accel, top)
         smin = study.s_curve_min_accel_ratio[("waist", 0.25, ratio)]
         for case in cases:
-            assert set(case.peak_torque_pct) == set(KINDS)
+            assert set(case.peak_torque_pct) == set(KINDS) | {"optimal_s", "bound"}
+            assert set(case.monitor_peak_torque_pct) == set(KINDS) | {"optimal_s"}
             # the S curve exists exactly where its limit reaches its minimum
             assert math.isfinite(case.peak_torque_pct["s_curve"]) == (case.accel_ratio >= smin * (1 - 1e-9)), case
-            others = [v for k, v in case.peak_torque_pct.items() if k != "optimal_t" and math.isfinite(v)]
+            # only the paper's comparators decide the claim
+            others = [case.peak_torque_pct[k] for k in ("traditional_t", "s_curve")
+                      if math.isfinite(case.peak_torque_pct[k])]
             assert case.holds == (min(others) - case.peak_torque_pct["optimal_t"] >= -TIE_PCT), case
+        # the beyond-the-paper peaks do not depend on the comparators' limit
+        for key in ("optimal_s", "bound"):
+            values = {c.peak_torque_pct[key] for c in cases}
+            assert len(values) == 1 or all(math.isnan(v) for v in values), (key, values)
         # at ratio 1 the traditional T is the optimal T: same torque to simulation rounding
         first = cases[0]
         assert first.peak_torque_pct["traditional_t"] == pytest.approx(first.peak_torque_pct["optimal_t"],
@@ -86,6 +93,28 @@ def test_study_grid_and_statuses(small_study, params):
         # a larger comparator acceleration never lowers the traditional T's peak here
         peaks = [c.peak_torque_pct["traditional_t"] for c in cases]
         assert all(b >= a - 1e-6 for a, b in zip(peaks, peaks[1:], strict=False)), peaks
+
+
+def test_bound_is_below_every_profile_on_the_rigid_model(small_study, params):
+    """Check the study's bound against each profile's rigid-body peak (the bound's own model), 1e-3 rel."""
+    from optaccel.torque_limit import rigid_peak_torque_pct
+
+    lim = axis_limits(params)
+    column = AXES.index("waist")
+    for case in small_study.cases:
+        if case.accel_ratio != 1.0:
+            continue
+        start, end_value = protocol._stroke_move(params, "waist", case.distance_fraction)
+        end = start.copy()
+        end[column] = end_value
+        bound = case.peak_torque_pct["bound"]
+        assert 0.0 < bound, case
+        for kind in ("optimal_t", "optimal_s"):
+            if not math.isfinite(case.peak_torque_pct[kind]):
+                continue
+            profiles = protocol._profiles(kind, start, end, case.tf, lim, column, lim[column])
+            rigid = rigid_peak_torque_pct(profiles, "waist", params)
+            assert bound <= rigid * (1 + 1e-3), (kind, case.duration_ratio, bound, rigid)
 
 
 def test_study_failures_and_threshold(small_study):

@@ -615,6 +615,13 @@ def _protocol_style(kind):
     return STYLE[kind] | dict(marker="o", markersize=3)
 
 
+def _protocol_bound(ax, xs, bound):
+    """The lowest possible peak (rigid body, ideal tracking) as a grey line, if the study has it."""
+    if np.isfinite(bound).any():
+        ax.plot(xs, bound, color="0.35", linestyle="--", linewidth=1.2,
+                label="lowest possible (rigid body)")
+
+
 def protocol_acceleration(study, *, distance_fraction=0.6, duration_ratio=2.0):
     """Peak torque against the comparators' acceleration limit, per axis.
 
@@ -636,8 +643,9 @@ def protocol_acceleration(study, *, distance_fraction=0.6, duration_ratio=2.0):
     for ax, axis in zip(axes[0], axes_names, strict=True):
         cases = study.select(axis=axis, distance_fraction=distance_fraction, duration_ratio=duration_ratio)
         ratios = [c.accel_ratio for c in cases]
-        for kind in ("traditional_t", "s_curve", "optimal_t"):
-            ax.plot(ratios, [c.peak_torque_pct[kind] for c in cases], **_protocol_style(kind))
+        for kind in ("traditional_t", "s_curve", "optimal_t", "optimal_s"):
+            ax.plot(ratios, [c.peak_torque_pct.get(kind, np.nan) for c in cases], **_protocol_style(kind))
+        _protocol_bound(ax, ratios, [c.peak_torque_pct.get("bound", np.nan) for c in cases])
         ax.set_xscale("log")
         ax.set_xlabel("comparators' acceleration / optimal |a|")
         ax.set_title(f"{axis}: {distance_fraction:g} of stroke, tf {duration_ratio:g} x shortest",
@@ -676,10 +684,12 @@ def protocol_duration(study, *, distance_fraction=0.25, accel="smallest"):
         chosen = []
         for ratio in ratios:
             cases = study.select(axis=axis, distance_fraction=distance_fraction, duration_ratio=ratio)
-            both = [c for c in cases if all(np.isfinite(list(c.peak_torque_pct.values())))]
+            paper = ("traditional_t", "s_curve", "optimal_t")
+            both = [c for c in cases if all(np.isfinite([c.peak_torque_pct[k] for k in paper]))]
             chosen.append((both[0] if accel == "smallest" else both[-1]) if both else cases[-1])
-        for kind in ("traditional_t", "s_curve", "optimal_t"):
-            ax.plot(ratios, [c.peak_torque_pct[kind] for c in chosen], **_protocol_style(kind))
+        for kind in ("traditional_t", "s_curve", "optimal_t", "optimal_s"):
+            ax.plot(ratios, [c.peak_torque_pct.get(kind, np.nan) for c in chosen], **_protocol_style(kind))
+        _protocol_bound(ax, ratios, [c.peak_torque_pct.get("bound", np.nan) for c in chosen])
         threshold = study.duration_threshold(axis)
         if threshold > 0:
             ax.axvline(threshold, color="0.4", linestyle=":", linewidth=1.0)

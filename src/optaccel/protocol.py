@@ -45,6 +45,7 @@ from optaccel.buildcache import shared
 from optaccel.comparators import time_optimal_s_curve
 from optaccel.dynamics import reflected_inertia
 from optaccel.experiments import (
+    BEYOND_KINDS,
     DURATION_RULES,
     FIG8_DURATION_S,
     FIG8_END_POSE,
@@ -65,6 +66,8 @@ from optaccel.planner import InfeasibleError, min_time, plan
 from optaccel.sensitivity import COMPARATOR_ACCEL_RATIOS, FACTORS
 from optaccel.servo import drive_tunings, plant_inertia
 from optaccel.simulation import _simulate_jobs
+from optaccel.torque_bound import min_peak_torque_path
+from optaccel.torque_limit import BOUND_GRID_POINTS
 
 __all__ = [
     "PROTOCOL_AXES",
@@ -134,11 +137,17 @@ class ProtocolCase:
         The optimal T's ``|a|`` [rad/s^2 or m/s^2].
     peak_torque_pct : dict of str to float
         Simulated peak ``|torque|`` by kind (``traditional_t``,
-        ``s_curve``, ``optimal_t``) [% of rated]; NaN where the kind
-        cannot make ``tf`` at this limit.
+        ``s_curve``, ``optimal_t``, and beyond the paper ``optimal_s``,
+        :func:`optaccel.plan_s` with the axis's jerk limit) [% of rated];
+        NaN where the kind cannot make ``tf`` at this limit.  Also
+        ``"bound"``: the lowest peak any motion of the move and duration
+        can have (:func:`optaccel.torque_bound.min_peak_torque_path`,
+        rigid body under ideal tracking, so not a bound on the *simulated*
+        peaks, which add the drive's transients; NaN where it has none).
+        Only the paper's comparators decide :attr:`holds`.
     monitor_peak_torque_pct : dict of str to float
-        The same peaks as the drive's monitor would report them
-        (:func:`monitor_peak`) [% of rated].
+        The same peaks of the simulated kinds as the drive's monitor
+        would report them (:func:`monitor_peak`) [% of rated].
     at_amax : bool
         True when the comparators run at the axis's ``amax``: the paper's
         protocol.
@@ -174,9 +183,13 @@ class ProtocolCase:
         return None if math.isnan(margin) else bool(margin >= -TIE_PCT)
 
 
+#: The profiles the paper compares the optimal T with: they alone decide whether the claim holds.
+_COMPARED = ("traditional_t", "s_curve")
+
+
 def _margin(peaks):
     optimal = peaks.get("optimal_t", math.nan)
-    others = [v for k, v in peaks.items() if k != "optimal_t" and math.isfinite(v)]
+    others = [peaks[k] for k in _COMPARED if math.isfinite(peaks.get(k, math.nan))]
     return min(others) - optimal if others and math.isfinite(optimal) else math.nan
 
 
@@ -250,7 +263,7 @@ class ProtocolStudy:
         """
         groups = {}
         for case in self.compared:
-            if all(math.isfinite(v) for v in case.peak_torque_pct.values()):
+            if all(math.isfinite(case.peak_torque_pct[k]) for k in KINDS):
                 groups.setdefault((case.axis, case.distance_fraction, case.duration_ratio), []).append(case)
         return tuple(min(cases, key=lambda c: c.accel_ratio) for cases in groups.values())
 
@@ -400,6 +413,10 @@ def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTAN
                 s_min[(axis, fraction, ratio)] = smin
                 accels = _accel_ratios(smin, top)
                 labelled = {"optimal_t": _profiles("optimal_t", start, end, tf, limits, column, lim)}
+                try:
+                    labelled["optimal_s"] = _profiles("optimal_s", start, end, tf, limits, column, lim)
+                except InfeasibleError:
+                    pass                      # the jerk limit does not make tf
                 for r in accels:
                     comparator = comparator_limits(lim, optimal, r)
                     for kind in ("traditional_t", "s_curve"):
@@ -407,18 +424,31 @@ def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTAN
                             labelled[(kind, r)] = _profiles(kind, start, end, tf, limits, column, comparator)
                         except InfeasibleError:
                             pass
-                groups.append((axis, float(fraction), float(ratio), float(tf), float(optimal), accels, labelled))
+                bound = _bound_pct(params, axis, start, end, tf)
+                groups.append((axis, float(fraction), float(ratio), float(tf), float(optimal), accels, bound,
+                               labelled))
     peaks_by_group = _simulate_groups(params, [g[0] for g in groups], [g[-1] for g in groups], substeps=substeps)
-    for (axis, fraction, ratio, tf, optimal, accels, _), peaks in zip(groups, peaks_by_group, strict=True):
+    for (axis, fraction, ratio, tf, optimal, accels, bound, _), peaks in zip(groups, peaks_by_group, strict=True):
         for r in accels:
-            peak = {k: peaks.get((k, r), (math.nan, math.nan))[0] for k in ("traditional_t", "s_curve")}
-            shown = {k: peaks.get((k, r), (math.nan, math.nan))[1] for k in ("traditional_t", "s_curve")}
-            peak["optimal_t"], shown["optimal_t"] = peaks["optimal_t"]
+            peak = {k: peaks.get((k, r), (math.nan, math.nan))[0] for k in _COMPARED}
+            shown = {k: peaks.get((k, r), (math.nan, math.nan))[1] for k in _COMPARED}
+            for k in ("optimal_t",) + BEYOND_KINDS:
+                peak[k], shown[k] = peaks.get(k, (math.nan, math.nan))
             cases.append(ProtocolCase(
                 axis=axis, distance_fraction=fraction, duration_ratio=ratio, accel_ratio=float(r), tf=tf,
-                optimal_acceleration=optimal, peak_torque_pct={k: peak[k] for k in KINDS},
-                monitor_peak_torque_pct={k: shown[k] for k in KINDS}, at_amax=r == accels[-1]))
+                optimal_acceleration=optimal,
+                peak_torque_pct={k: peak[k] for k in KINDS + BEYOND_KINDS} | {"bound": bound},
+                monitor_peak_torque_pct={k: shown[k] for k in KINDS + BEYOND_KINDS}, at_amax=r == accels[-1]))
     return ProtocolStudy(cases=tuple(cases), s_curve_min_accel_ratio=s_min)
+
+
+def _bound_pct(params, axis, start, end, tf):
+    """The lowest peak torque of any motion of the move in ``tf`` [% of rated]; NaN where none."""
+    try:
+        return 100.0 * min_peak_torque_path(params, start, end, tf, axes=(axis,),
+                                            grid_points=BOUND_GRID_POINTS).peak
+    except ValueError:
+        return math.nan
 
 
 def monitor_peak(time_s, torque_pct, *, filter_s=MONITOR_FILTER_S, poll_s=MONITOR_POLL_S):
@@ -858,6 +888,20 @@ def summary(study, causes=()):
         f"{len(compared) - len(study.failures)}; in {growing} of {len(groups)} moves the margin does not "
         f"shrink as the comparators' limit grows.",
     ]
+    moves = [c for c in paper if "optimal_s" in c.peak_torque_pct]
+    jerk = [c for c in moves if math.isfinite(c.peak_torque_pct["optimal_s"])]
+    if jerk:
+        lower = sum(c.peak_torque_pct["optimal_s"] < c.peak_torque_pct["optimal_t"] - TIE_PCT for c in jerk)
+        lines.append(f"Beyond the paper, the minimum-acceleration S curve (the S curve's jerk limit) makes tf in "
+                     f"{len(jerk)} of {len(moves)} moves and has a lower simulated peak than the optimal T in "
+                     f"{lower} of them.")
+    bounded = [c for c in paper if math.isfinite(c.peak_torque_pct.get("bound", math.nan))]
+    if bounded:
+        above = [c.peak_torque_pct["optimal_t"] - c.peak_torque_pct["bound"] for c in bounded]
+        lines.append(f"The lowest peak any motion of the move can have (rigid body, ideal tracking) lies "
+                     f"{min(above):.1f} to {max(above):.1f} points below the optimal T's simulated peak in the "
+                     f"{len(bounded)} moves; the drive's transients make part of that gap, so it bounds the "
+                     f"profiles, not the simulation.")
     if causes:
         restored = {name: sum(name in c.restored_by for c in causes) for name in causes[0].margin_pct
                     if name != "as simulated"}
