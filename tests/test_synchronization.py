@@ -228,7 +228,7 @@ def test_study_time_has_the_least_acceleration(params):
 
 
 def test_peak_torque_does_not_depend_on_rounding_at_switches_and_ends():
-    """Check a move's peak torques agree for tf one float apart (switches and ends sampled one-sided).
+    """Check a move's peak torques agree for tf one float apart (sampled inside the move, refined).
 
     Sampled at t = tf exactly, the end velocity is zero up to rounding and its Coulomb friction
     sign(qd) came and went by chance (a 5.6-point jump on the vertical axis of this move).

@@ -342,9 +342,10 @@ class SynchronisationComparison:
     peak_acceleration : ndarray, shape (4, 4)
         Largest ``|joint acceleration|`` [rad/s^2 or m/s^2].
     peak_torque_pct : ndarray, shape (4, 4)
-        Largest ``|motor torque|`` of the planned motion (rigid-body
-        inverse dynamics with friction, no drive simulation), % of rated;
-        at an acceleration switch, the larger of its two one-sided values.
+        Largest ``|motor torque|`` of the planned motion, % of rated:
+        :func:`optaccel.torque_limit.rigid_peak_torque_pct` (rigid-body
+        inverse dynamics with friction, no drive simulation; inside the
+        move, refined near each axis's peaks).
     shape_deviation : ndarray, shape (4,)
         :func:`shape_deviation` of each rule's profiles: 0 for a straight
         joint path.
@@ -423,10 +424,8 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
     limits : sequence of AxisLimits, optional
         Default :func:`optaccel.limits.axis_limits` of ``params``.
     samples : int
-        Sample times over ``tf`` for the torque; the switch times of every
-        axis's acceleration are added, each from both sides (the torque
-        jumps there), and the ends are taken inside the move (module
-        function ``_with_switches``).
+        Sets the torque's time step, ``tf / (samples - 1)``
+        (:func:`optaccel.torque_limit.rigid_peak_torque_pct`).
 
     Returns
     -------
@@ -435,9 +434,9 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
         ``"phase"``, and Ruckig's ``Synchronization.Time`` and ``.Phase``
         (full acceleration, velocity reduced to end at ``tf``).
     """
-    from optaccel.dynamics import inverse_dynamics
     from optaccel.limits import axis_limits
-    from optaccel.parameters import load_parameters
+    from optaccel.parameters import AXES, load_parameters
+    from optaccel.torque_limit import rigid_peak_torque_pct
 
     params = load_parameters() if params is None else params
     limits = axis_limits(params) if limits is None else limits
@@ -452,16 +451,13 @@ def compare_synchronisation(theta0, thetaf, tf=None, *, params=None, limits=None
     plans = {strategy: plan_axes(theta0, thetaf, tf=tf, **bounds, strategy=strategy) for strategy in STRATEGIES}
     for name in ("Time", "Phase"):
         plans[f"ruckig_{name.lower()}"] = _ruckig_profiles(theta0, thetaf, tf, vmax, amax, name)
-    rated = np.array([axis.motor.rated_torque_nm for axis in params.axes])
-    grid = np.linspace(0.0, tf, int(samples))
+    step = tf / (int(samples) - 1)
     speed, accel, torque, deviation = [], [], [], []
     for strategy in COMPARED:
         profiles = plans[strategy]
-        t = _with_switches(grid, profiles)
-        q, qd, qdd = (np.stack(x, axis=-1) for x in zip(*(p.sample(t) for p in profiles), strict=True))
         speed.append([p.peak_velocity for p in profiles])
         accel.append([p.peak_acceleration for p in profiles])
-        torque.append(np.max(np.abs(inverse_dynamics(params, q, qd, qdd)), axis=0) / rated * 100.0)
+        torque.append([rigid_peak_torque_pct(profiles, axis, params, step_s=step) for axis in AXES])
         deviation.append(shape_deviation(profiles, theta0, thetaf, samples=samples))
     return SynchronisationComparison(strategies=COMPARED, theta0=theta0, thetaf=thetaf, tf=float(tf),
                                      peak_velocity=np.array(speed), peak_acceleration=np.array(accel),
@@ -561,29 +557,6 @@ class SynchronisationStudy:
         ndarray, shape (4,)
         """
         return np.mean(self._stack("shape_deviation") <= tolerance, axis=0)
-
-
-#: Where the torque's sampling starts and ends, as a fraction of ``tf`` inside the move.
-_END_INSET = 1e-9
-
-
-def _with_switches(grid, profiles):
-    """Sample times for a peak torque: the grid, every acceleration switch from both sides.
-
-    A profile sampled at a switch time gives the phase that starts there; one
-    float earlier it gives the phase that ends there, at the same state: the
-    torque's two one-sided values, which a grid point falling on the switch
-    would otherwise pick between by rounding.  The ends are moved inside the
-    move by ``_END_INSET * tf``: at rest the Coulomb friction ``sign(qd)`` is
-    zero, and the end velocity, zero up to rounding, would add or drop it
-    by chance; just inside, every moving joint has its friction.
-    """
-    duration = grid[-1]
-    inset = _END_INSET * duration
-    switches = np.array([s for p in profiles for s in (getattr(p, "t1", None), getattr(p, "t2", None))
-                         if s is not None and inset < s < duration - inset])
-    times = np.concatenate([grid[1:-1], [inset, duration - inset], switches, np.nextafter(switches, -np.inf)])
-    return np.unique(times)
 
 
 def synchronisation_study(count, *, seed=0, params=None, slack=(1.0, 2.0), samples=401):
