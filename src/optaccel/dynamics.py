@@ -433,10 +433,10 @@ class _Arm:
         if za.size > 1 and all(np.all(x == x.flat[0]) for x in (za, xc, qd[..., 1], qd[..., 2])):
             # the arm's state is the same at every sample (the waist or the gripper moving
             # alone): the arm's data of one sample, broadcast (read-only) to all
-            self.__init__(params, q.reshape(-1, 4)[:1], qd.reshape(-1, 4)[:1])
-            for name, value in vars(self).items():
-                if isinstance(value, np.ndarray):
-                    setattr(self, name, np.broadcast_to(value.reshape(()), shape))
+            one = _Arm(params, q.reshape(-1, 4)[:1], qd.reshape(-1, 4)[:1])
+            for name, value in vars(one).items():
+                setattr(self, name, np.broadcast_to(value.reshape(()), shape)
+                        if isinstance(value, np.ndarray) else value)
             return
         alpha, beta = arm_angles(params, za, xc)
         sa, ca, sb, cb = np.sin(alpha), np.cos(alpha), np.sin(beta), np.cos(beta)

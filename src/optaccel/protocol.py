@@ -419,7 +419,7 @@ def protocol_study(params=None, *, axes=PROTOCOL_AXES, distance_fractions=DISTAN
                     pass                      # the jerk limit does not make tf
                 for r in accels:
                     comparator = comparator_limits(lim, optimal, r)
-                    for kind in ("traditional_t", "s_curve"):
+                    for kind in _COMPARED:
                         try:
                             labelled[(kind, r)] = _profiles(kind, start, end, tf, limits, column, comparator)
                         except InfeasibleError:
@@ -559,7 +559,7 @@ def explain_failures(study, params=None, *, limit=None, substeps=_STUDY_SUBSTEPS
         end[column] = end_value
         comparator = comparator_limits(limits[column], case.optimal_acceleration, case.accel_ratio)
         profiles = {"optimal_t": _profiles("optimal_t", start, end, case.tf, limits, column, limits[column])}
-        for kind in ("traditional_t", "s_curve"):
+        for kind in _COMPARED:
             if math.isfinite(case.peak_torque_pct[kind]):
                 profiles[kind] = _profiles(kind, start, end, case.tf, limits, column, comparator)
         labelled.append(profiles)
